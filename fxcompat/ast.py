@@ -1,0 +1,521 @@
+"""The effect-file syntax tree: one frozen dataclass per HLSL/FX construct, a `NodeVisitor`
+and `dump()`.
+
+Nodes hold no behaviour and no types: the checker keeps types in a side table
+(`typecheck.TypedModule.type_of`). Every node ends with a keyword-only `span` locating it in the
+original (pre-preprocessing) source. Sequences are tuples so nodes stay hashable.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from typing import Any, ClassVar
+
+from fxcompat.source import Span
+
+NO_SPAN = Span("<generated>", 0, 0, 0, 0)
+
+node = dataclass(frozen=True, slots=True, kw_only=False)
+
+
+# ---- types ---------------------------------------------------------------------------------
+
+
+@node
+class TypeSpec:
+    # name: a built-in type keyword (float4x4, sampler2D, vector, ...) or a struct/typedef name;
+    # params: template arguments of vector<T,N> / matrix<T,R,C>; modifiers: const, row_major ...
+    name: str
+    params: tuple[str | int, ...] = ()
+    modifiers: tuple[str, ...] = ()
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+# ---- expressions ---------------------------------------------------------------------------
+
+
+@node
+class Name:
+    # A reference to a variable, parameter or global by identifier.
+    ident: str
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class Literal:
+    # value: the number or bool; kind: 'int' | 'float' | 'bool'; text: as written (suffix kept).
+    value: int | float | bool
+    kind: str
+    text: str
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class UnaryOp:
+    # op: '-', '+', '!', '~', '++', '--' applied before operand.
+    op: str
+    operand: Expr
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class PostfixOp:
+    # op: '++' or '--' applied after operand.
+    op: str
+    operand: Expr
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class BinaryOp:
+    # A C binary operator (arithmetic, comparison, logical, bitwise, shift) on left and right.
+    op: str
+    left: Expr
+    right: Expr
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class Assign:
+    # target op= value; op is '=' or a compound operator such as '+='.
+    op: str
+    target: Expr
+    value: Expr
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class Conditional:
+    # cond ? then : otherwise (component-wise in HLSL for vector conditions).
+    cond: Expr
+    then: Expr
+    otherwise: Expr
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class Comma:
+    # left, right: evaluates both, yields right.
+    left: Expr
+    right: Expr
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class Call:
+    # A call of an intrinsic or user function by name.
+    callee: str
+    args: tuple[Expr, ...]
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class Constructor:
+    # type(args): float4(v, 1.0), float3x3(r0, r1, r2).
+    type: TypeSpec
+    args: tuple[Expr, ...]
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class Cast:
+    # (type)operand, including (Struct)0 zero-construction.
+    type: TypeSpec
+    operand: Expr
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class Member:
+    # obj.name: a struct member, a swizzle (.xyz/.rgba) or a matrix element (._m01/._12).
+    obj: Expr
+    name: str
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class Index:
+    # obj[index]: array element, vector component or matrix row.
+    obj: Expr
+    index: Expr
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class InitList:
+    # { a, b, {c, d} }: a brace initializer, flattened by the checker as HLSL does.
+    items: tuple[Expr, ...]
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class StringLiteral:
+    # "text" (annotations only); value is unescaped.
+    value: str
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class Convert:
+    # Inserted by the checker only: an implicit conversion of operand to the type named by
+    # `to` (a types.Type rendered by name; the checker's side table holds the real type).
+    operand: Expr
+    to: str
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+Expr = (
+    Name
+    | Literal
+    | UnaryOp
+    | PostfixOp
+    | BinaryOp
+    | Assign
+    | Conditional
+    | Comma
+    | Call
+    | Constructor
+    | Cast
+    | Member
+    | Index
+    | InitList
+    | StringLiteral
+    | Convert
+)
+
+
+# ---- sampler states, annotations -----------------------------------------------------------
+
+
+@node
+class TextureRef:
+    # <Name> on the right of `Texture =` in a sampler_state or pass.
+    name: str
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class CompileShader:
+    # compile profile entry(args): the shader of a pass, with compile-time uniform arguments.
+    profile: str
+    entry: str
+    args: tuple[Expr, ...]
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class NullValue:
+    # `NULL` as a state value (no shader for this stage).
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+StateValue = Expr | TextureRef | CompileShader | NullValue
+
+
+@node
+class StateAssign:
+    # name[index] = value; in a sampler_state block or a pass.
+    name: str
+    index: int | None
+    value: StateValue
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class SamplerStateBlock:
+    # sampler_state { states }
+    states: tuple[StateAssign, ...]
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class Annotation:
+    # <type name = value;> attached to a parameter, technique or pass.
+    type: TypeSpec
+    name: str
+    value: Expr
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class Register:
+    # : register(space, slot[index]) or : packoffset(c0.x); kept for the effect model.
+    kind: str
+    args: tuple[str, ...]
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+# ---- declarations --------------------------------------------------------------------------
+
+
+@node
+class VarDecl:
+    # One declared variable (global, local or struct-free): storage classes, type, name, array
+    # sizes, semantic, register, annotations and initializer (or sampler_state block).
+    storage: tuple[str, ...]
+    type: TypeSpec
+    name: str
+    array_dims: tuple[Expr | None, ...]
+    semantic: str | None
+    register: Register | None
+    annotations: tuple[Annotation, ...]
+    init: Expr | SamplerStateBlock | None
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class StructField:
+    # A struct member with interpolation modifiers and semantic.
+    modifiers: tuple[str, ...]
+    type: TypeSpec
+    name: str
+    array_dims: tuple[Expr | None, ...]
+    semantic: str | None
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class StructDecl:
+    # struct name { fields };
+    name: str
+    fields: tuple[StructField, ...]
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class TypedefDecl:
+    # typedef type name[dims];
+    type: TypeSpec
+    name: str
+    array_dims: tuple[Expr | None, ...]
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class Param:
+    # A function parameter: in/out/inout/uniform modifiers, type, name, semantic, default.
+    modifiers: tuple[str, ...]
+    type: TypeSpec
+    name: str
+    array_dims: tuple[Expr | None, ...]
+    semantic: str | None
+    default: Expr | None
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+# ---- statements ----------------------------------------------------------------------------
+
+
+@node
+class Block:
+    # { statements }
+    stmts: tuple[Stmt, ...]
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class DeclStmt:
+    # One local declaration statement declaring one or more variables.
+    decls: tuple[VarDecl, ...]
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class ExprStmt:
+    # expr;
+    expr: Expr
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class EmptyStmt:
+    # ;
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class Return:
+    # return value;
+    value: Expr | None
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class If:
+    # [attributes] if (cond) then else otherwise
+    attributes: tuple[str, ...]
+    cond: Expr
+    then: Stmt
+    otherwise: Stmt | None
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class For:
+    # [attributes] for (init; cond; step) body
+    attributes: tuple[str, ...]
+    init: DeclStmt | ExprStmt | None
+    cond: Expr | None
+    step: Expr | None
+    body: Stmt
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class While:
+    # [attributes] while (cond) body
+    attributes: tuple[str, ...]
+    cond: Expr
+    body: Stmt
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class DoWhile:
+    # [attributes] do body while (cond);
+    attributes: tuple[str, ...]
+    body: Stmt
+    cond: Expr
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class Break:
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class Continue:
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class Discard:
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+Stmt = (
+    Block
+    | DeclStmt
+    | ExprStmt
+    | EmptyStmt
+    | Return
+    | If
+    | For
+    | While
+    | DoWhile
+    | Break
+    | Continue
+    | Discard
+)
+
+
+@node
+class FunctionDecl:
+    # A function: storage classes, return type, name, params, return semantic, body (None for a
+    # forward declaration).
+    storage: tuple[str, ...]
+    return_type: TypeSpec
+    name: str
+    params: tuple[Param, ...]
+    semantic: str | None
+    body: Block | None
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class Pass:
+    # pass name <annotations> { states }
+    name: str | None
+    annotations: tuple[Annotation, ...]
+    states: tuple[StateAssign, ...]
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@node
+class Technique:
+    # technique[10] name <annotations> { passes }; keyword: the spelling used.
+    keyword: str
+    name: str | None
+    annotations: tuple[Annotation, ...]
+    passes: tuple[Pass, ...]
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+Decl = StructDecl | TypedefDecl | DeclStmt | FunctionDecl | Technique
+
+
+@node
+class Module:
+    # A whole effect file after preprocessing: its top-level declarations in source order.
+    decls: tuple[Decl, ...]
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+Node = Expr | StateValue | Stmt | Decl | Module | TypeSpec | Annotation | Register
+Node = Node | VarDecl | StructField | Param | Pass | StateAssign | SamplerStateBlock
+
+
+# ---- traversal -----------------------------------------------------------------------------
+
+
+def children(node: Any) -> list[Any]:
+    """The child nodes of `node` in field order (tuples flattened, non-nodes skipped)."""
+    out: list[Any] = []
+    for f in dataclasses.fields(node):
+        if f.name == "span":
+            continue
+        value = getattr(node, f.name)
+        items = value if isinstance(value, tuple) else (value,)
+        out.extend(item for item in items if dataclasses.is_dataclass(item))
+    return out
+
+
+class NodeVisitor:
+    """Dispatches `visit(node)` to `visit_<ClassName>`, falling back to `generic_visit`."""
+
+    _cache: ClassVar[dict[tuple[type, type], str]] = {}
+
+    def visit(self, node: Any) -> Any:
+        method = getattr(self, "visit_" + type(node).__name__, None)
+        if method is None:
+            return self.generic_visit(node)
+        return method(node)
+
+    def generic_visit(self, node: Any) -> Any:
+        for child in children(node):
+            self.visit(child)
+        return None
+
+
+def walk(node: Any) -> list[Any]:
+    """`node` and every node below it, depth first, in source order."""
+    out = [node]
+    for child in children(node):
+        out.extend(walk(child))
+    return out
+
+
+def dump(node: Any, indent: int = 0) -> str:
+    """A readable, span-free rendering of the tree, one node per line (for --stage parse)."""
+    pad = "  " * indent
+    if not dataclasses.is_dataclass(node):
+        return pad + repr(node)
+    lines = [pad + type(node).__name__]
+    for f in dataclasses.fields(node):
+        if f.name == "span":
+            continue
+        value = getattr(node, f.name)
+        lines.append(_dump_field(f.name, value, indent + 1))
+    return "\n".join(lines)
+
+
+def _dump_field(name: str, value: Any, indent: int) -> str:
+    pad = "  " * indent
+    if isinstance(value, tuple) and any(dataclasses.is_dataclass(v) for v in value):
+        inner = "\n".join(dump(v, indent + 1) for v in value)
+        return f"{pad}{name}:\n{inner}"
+    if dataclasses.is_dataclass(value):
+        return f"{pad}{name}:\n{dump(value, indent + 1)}"
+    return f"{pad}{name}: {value!r}"

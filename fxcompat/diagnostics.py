@@ -1,0 +1,136 @@
+"""Diagnostics: the `Diagnostic` record, error codes, the `FxError` every stage raises, and the
+fxc-style renderer (`file.fx(12,9): error X3004: undeclared identifier 'Foo'`, then the source
+line and a caret under the culprit).
+
+Codes follow the HLSL compiler (`X####`) where fxc has one for the same mistake, so a student can
+search for it; fxcompat's own checks (content, runtime, options) use `E####`.
+"""
+
+from __future__ import annotations
+
+import enum
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+
+from fxcompat.source import Span
+
+MAX_REPORTED = 20
+
+
+class Severity(enum.Enum):
+    ERROR = "error"
+    WARNING = "warning"
+    NOTE = "note"
+
+
+class Code(enum.StrEnum):
+    """Diagnostic codes; fxc's where it has one."""
+
+    SYNTAX = "X3000"
+    UNDECLARED = "X3004"
+    REDEFINITION = "X3003"
+    TYPE_MISMATCH = "X3017"
+    BAD_CALL = "X3013"
+    NO_MATCHING_OVERLOAD = "X3014"
+    NOT_LVALUE = "X3025"
+    BAD_SWIZZLE = "X3018"
+    BAD_INDEX = "X3121"
+    MISSING_RETURN = "X3080"
+    UNKNOWN_ENTRY = "X3501"
+    BAD_SEMANTIC = "X4502"
+    IMPLICIT_TRUNCATION = "X3206"
+    UNUSED_PARAMETER_OPTIMIZED = "X4717"
+    INCLUDE_NOT_FOUND = "X1507"
+    PREPROCESSOR = "X1000"
+    USER_ERROR_DIRECTIVE = "X1503"
+    UNSUPPORTED = "E0001"
+    DRIVER = "E0002"
+    CONTENT = "E0100"
+    TEXTURE = "E0101"
+    PARAMETER = "E0200"
+    OPTION = "E0300"
+
+
+@dataclass(frozen=True, slots=True)
+class Diagnostic:
+    # One message: how bad, which code, the sentence, and where (None for file-less errors,
+    # e.g. a missing model given on the command line).
+    severity: Severity
+    code: Code
+    message: str
+    span: Span | None = None
+
+    def render(self, *, snippet: bool = True) -> str:
+        """The fxc-style line, then (if the source is known) the source line and a caret."""
+        where = f"{self.span}: " if self.span else ""
+        head = f"{where}{self.severity.value} {self.code.value}: {self.message}"
+        if not snippet or self.span is None or self.span.source is None:
+            return head
+        text = self.span.source.line(self.span.line).expandtabs(4)
+        if not text.strip():
+            return head
+        width = 1
+        if self.span.end_line == self.span.line:
+            width = max(1, self.span.end_col - self.span.col)
+        caret = " " * (self.span.col - 1) + "^" + "~" * (width - 1)
+        return f"{head}\n    {text}\n    {caret}"
+
+
+def error(code: Code, message: str, span: Span | None = None) -> Diagnostic:
+    return Diagnostic(Severity.ERROR, code, message, span)
+
+
+def warning(code: Code, message: str, span: Span | None = None) -> Diagnostic:
+    return Diagnostic(Severity.WARNING, code, message, span)
+
+
+def render_all(diagnostics: Sequence[Diagnostic], limit: int = MAX_REPORTED) -> str:
+    """Render up to `limit` diagnostics, then '... and N more'."""
+    shown = [d.render() for d in diagnostics[:limit]]
+    if len(diagnostics) > limit:
+        shown.append(f"... and {len(diagnostics) - limit} more")
+    return "\n".join(shown)
+
+
+class FxError(Exception):
+    """A failure the user caused; carries one or more located diagnostics."""
+
+    def __init__(self, diagnostics: Diagnostic | Iterable[Diagnostic]):
+        items = (diagnostics,) if isinstance(diagnostics, Diagnostic) else tuple(diagnostics)
+        if not items:
+            raise ValueError("FxError needs at least one diagnostic")
+        self.diagnostics: tuple[Diagnostic, ...] = items
+        super().__init__(render_all(items))
+
+    @classmethod
+    def at(cls, code: Code, message: str, span: Span | None = None) -> FxError:
+        """Shorthand for an error with a single diagnostic."""
+        return cls(error(code, message, span))
+
+
+class DiagnosticSink:
+    """Collects diagnostics during a stage; `raise_if_errors` turns collected errors into FxError."""
+
+    def __init__(self) -> None:
+        self.items: list[Diagnostic] = []
+
+    def add(self, diagnostic: Diagnostic) -> None:
+        self.items.append(diagnostic)
+
+    def error(self, code: Code, message: str, span: Span | None = None) -> None:
+        self.add(error(code, message, span))
+
+    def warn(self, code: Code, message: str, span: Span | None = None) -> None:
+        self.add(warning(code, message, span))
+
+    @property
+    def errors(self) -> list[Diagnostic]:
+        return [d for d in self.items if d.severity is Severity.ERROR]
+
+    @property
+    def warnings(self) -> list[Diagnostic]:
+        return [d for d in self.items if d.severity is Severity.WARNING]
+
+    def raise_if_errors(self) -> None:
+        if self.errors:
+            raise FxError(self.errors)

@@ -1,0 +1,426 @@
+"""Parsing: preprocessed effect text -> `ast.Module`, with spans in the original files.
+
+Owns the lark parser (LALR over `grammar/fx.lark`), the lexer hook that tells type names from
+other identifiers (HLSL's `(VSOut)0` cast needs it, as C's does), the transformer that builds
+`ast` nodes, and the mapping of lark's syntax errors to fxc-style `X3000` diagnostics.
+"""
+
+from __future__ import annotations
+
+import functools
+import re
+from collections.abc import Iterator
+from typing import Any
+
+from lark import Lark, Token, Transformer, Tree, v_args
+from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
+
+from fxcompat import ast
+from fxcompat.diagnostics import Code, FxError
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from fxcompat.preprocess import Preprocessed
+from fxcompat.source import LineMap, Span
+
+_DECLARED_TYPE = re.compile(r"\bstruct\s+([A-Za-z_]\w*)|\btypedef\b[^;]*?\b([A-Za-z_]\w*)\s*(?:\[[^;]*\])?\s*;")
+
+# Friendlier words for the terminals lark reports as expected.
+_TERMINAL_WORDS = {
+    "SEMICOLON": "';'",
+    "RBRACE": "'}'",
+    "LBRACE": "'{'",
+    "RPAR": "')'",
+    "LPAR": "'('",
+    "RSQB": "']'",
+    "COMMA": "','",
+    "EQUAL": "'='",
+    "IDENT": "an identifier",
+    "COLON": "':'",
+    "MORETHAN": "'>'",
+}
+
+
+class TypeNameLexer:
+    """Lark post-lexer: retypes IDENT tokens naming a declared struct or typedef to TYPE_NAME."""
+
+    always_accept = ("IDENT",)
+
+    def __init__(self, type_names: frozenset[str]):
+        self.type_names = type_names
+
+    def process(self, stream: Iterator[Token]) -> Iterator[Token]:
+        for token in stream:
+            if token.type == "IDENT" and token.value in self.type_names:
+                yield Token.new_borrow_pos("TYPE_NAME", token.value, token)
+            else:
+                yield token
+
+
+@functools.cache
+def _parser() -> Lark:
+    return Lark.open_from_package(
+        "fxcompat",
+        "fx.lark",
+        ("grammar",),
+        parser="lalr",
+        lexer="contextual",
+        propagate_positions=True,
+        maybe_placeholders=True,
+        postlex=_NamesPlaceholder(),
+    )
+
+
+class _NamesPlaceholder:
+    """Lets the cached parser be built once; the real name set is swapped in per parse."""
+
+    always_accept = ("IDENT",)
+    current: TypeNameLexer = TypeNameLexer(frozenset())
+
+    def process(self, stream: Iterator[Token]) -> Iterator[Token]:
+        return self.current.process(stream)
+
+
+def declared_type_names(text: str) -> frozenset[str]:
+    """Every identifier declared by `struct X` or `typedef ... X;` in `text`."""
+    names = set()
+    for match in _DECLARED_TYPE.finditer(text):
+        names.add(match.group(1) or match.group(2))
+    return frozenset(names)
+
+
+def parse(pre: Preprocessed) -> ast.Module:
+    """Parse preprocessed text into a Module; raises FxError (X3000) on a syntax error."""
+    parser = _parser()
+    _NamesPlaceholder.current = TypeNameLexer(declared_type_names(pre.text))
+    try:
+        tree = parser.parse(pre.text)
+    except UnexpectedInput as exc:
+        raise _syntax_error(exc, pre) from None
+    module = ToAst(pre.line_map).transform(tree)
+    assert isinstance(module, ast.Module)
+    return module
+
+
+def _syntax_error(exc: UnexpectedInput, pre: Preprocessed) -> FxError:
+    line = getattr(exc, "line", None) or pre.text.count("\n") + 1
+    col = getattr(exc, "column", None) or 1
+    if isinstance(exc, UnexpectedEOF) or line < 1:
+        line, col = _last_position(pre.text)
+    span = pre.line_map.span(line, col)
+    return FxError.at(Code.SYNTAX, f"syntax error: {_describe(exc)}", span)
+
+
+def _last_position(text: str) -> tuple[int, int]:
+    lines = text.rstrip().splitlines() or [""]
+    return len(lines), len(lines[-1]) + 1
+
+
+def _describe(exc: UnexpectedInput) -> str:
+    if isinstance(exc, UnexpectedCharacters):
+        return f"unexpected character {exc.char!r}"
+    if isinstance(exc, UnexpectedEOF):
+        return "unexpected end of file"
+    assert isinstance(exc, UnexpectedToken)
+    token = exc.token
+    found = "end of file" if token.type == "$END" else repr(str(token))
+    expected = sorted(_TERMINAL_WORDS.get(t, "") for t in exc.accepts or exc.expected)
+    expected = [e for e in expected if e]
+    hint = f", expected {' or '.join(expected[:4])}" if 0 < len(expected) <= 4 else ""
+    return f"unexpected {found}{hint}"
+
+
+def _tokens(items: tuple[Any, ...], *types: str) -> tuple[str, ...]:
+    return tuple(str(t) for t in items if isinstance(t, Token) and t.type in types)
+
+
+def _nodes(items: tuple[Any, ...], cls: type) -> tuple[Any, ...]:
+    return tuple(i for i in items if isinstance(i, cls))
+
+
+def _first(items: tuple[Any, ...], cls: type) -> Any:
+    found = _nodes(items, cls)
+    return found[0] if found else None
+
+
+@v_args(meta=True)
+class ToAst(Transformer[Token, Any]):
+    """Builds ast nodes from the lark tree; one method per grammar rule or alias."""
+
+    def __init__(self, line_map: LineMap):
+        super().__init__()
+        self.line_map = line_map
+
+    def _span(self, meta: Any) -> Span:
+        if getattr(meta, "empty", True):
+            return ast.NO_SPAN
+        return self.line_map.span(meta.line, meta.column, meta.end_line, meta.end_column)
+
+    def _token_span(self, token: Token) -> Span:
+        return self.line_map.span(token.line or 1, token.column or 1, token.end_line, token.end_column)
+
+    # ---- module and declarations
+
+    def start(self, meta: Any, items: list[Any]) -> ast.Module:
+        decls = tuple(i for i in items if i is not None and not isinstance(i, Token))
+        return ast.Module(decls, span=self._span(meta))
+
+    def struct_decl(self, meta: Any, items: list[Any]) -> ast.StructDecl:
+        name, *fields = items
+        return ast.StructDecl(str(name), tuple(fields), span=self._span(meta))
+
+    def struct_field(self, meta: Any, items: list[Any]) -> ast.StructField:
+        modifiers, type_, name, dims, semantic = items
+        return ast.StructField(modifiers, type_, str(name), dims, semantic, span=self._span(meta))
+
+    def interp_modifiers(self, meta: Any, items: list[Any]) -> tuple[str, ...]:
+        return tuple(str(t) for t in items)
+
+    def type_modifiers(self, meta: Any, items: list[Any]) -> tuple[str, ...]:
+        return tuple(str(t) for t in items)
+
+    def typedef_decl(self, meta: Any, items: list[Any]) -> ast.TypedefDecl:
+        modifiers, type_, name, dims = items
+        type_ = ast.TypeSpec(type_.name, type_.params, modifiers, span=type_.span)
+        return ast.TypedefDecl(type_, str(name), dims, span=self._span(meta))
+
+    def global_decl(self, meta: Any, items: list[Any]) -> ast.DeclStmt:
+        storage = _tokens(tuple(items), "STORAGE_CLASS", "TYPE_MODIFIER")
+        type_ = _first(tuple(items), ast.TypeSpec)
+        decls = tuple(d(storage, type_) for d in items if callable(d) and not isinstance(d, Token))
+        return ast.DeclStmt(decls, span=self._span(meta))
+
+    local_decl = global_decl
+
+    def var_declarator(self, meta: Any, items: list[Any]) -> Any:
+        name, dims, semantic, register, annotations, init = items
+        span = self._span(meta)
+
+        def make(storage: tuple[str, ...], type_: ast.TypeSpec) -> ast.VarDecl:
+            return ast.VarDecl(
+                storage, type_, str(name), dims, semantic, register, annotations or (), init,
+                span=span,
+            )  # fmt: skip
+
+        return make
+
+    def local_declarator(self, meta: Any, items: list[Any]) -> Any:
+        name, dims, semantic, init = items
+        return self.var_declarator(meta, [name, dims, semantic, None, None, init])
+
+    def array_dims(self, meta: Any, items: list[Any]) -> tuple[Any, ...]:
+        return tuple(items)
+
+    def semantic(self, meta: Any, items: list[Any]) -> str:
+        return str(items[0]).upper()
+
+    def register(self, meta: Any, items: list[Any]) -> ast.Register:
+        kind = str(items[0])
+        args = tuple(str(i) for i in items[1:] if i is not None)
+        return ast.Register(kind, args, span=self._span(meta))
+
+    def init_list(self, meta: Any, items: list[Any]) -> ast.InitList:
+        return ast.InitList(tuple(i for i in items if i is not None), span=self._span(meta))
+
+    def sampler_state_block(self, meta: Any, items: list[Any]) -> ast.SamplerStateBlock:
+        return ast.SamplerStateBlock(tuple(items[1:]), span=self._span(meta))
+
+    def annotations(self, meta: Any, items: list[Any]) -> tuple[ast.Annotation, ...]:
+        return tuple(items)
+
+    def annotation(self, meta: Any, items: list[Any]) -> ast.Annotation:
+        type_, name, value = items
+        return ast.Annotation(type_, str(name), value, span=self._span(meta))
+
+    def string_value(self, meta: Any, items: list[Any]) -> ast.StringLiteral:
+        raw = str(items[0])[1:-1]
+        value = re.sub(r"\\(.)", r"\1", raw)
+        return ast.StringLiteral(value, span=self._span(meta))
+
+    def function_decl(self, meta: Any, items: list[Any]) -> ast.FunctionDecl:
+        storage = _tokens(tuple(items), "STORAGE_CLASS", "TYPE_MODIFIER")
+        rest = [i for i in items if not (isinstance(i, Token) and i.type != "IDENT")]
+        return_type, name, params, semantic, body = rest
+        return ast.FunctionDecl(
+            storage, return_type, str(name), params or (), semantic, body, span=self._span(meta)
+        )
+
+    def params(self, meta: Any, items: list[Any]) -> tuple[ast.Param, ...]:
+        return tuple(items)
+
+    def param(self, meta: Any, items: list[Any]) -> ast.Param:
+        modifiers = _tokens(tuple(items), "PARAM_MODIFIER")
+        type_, name, dims, semantic, default = items[len(modifiers) :]
+        return ast.Param(modifiers, type_, str(name), dims, semantic, default, span=self._span(meta))
+
+    # ---- types
+
+    def builtin_type(self, meta: Any, items: list[Any]) -> ast.TypeSpec:
+        return ast.TypeSpec(str(items[0]), span=self._span(meta))
+
+    def vector_template(self, meta: Any, items: list[Any]) -> ast.TypeSpec:
+        _, scalar, size = items
+        return ast.TypeSpec("vector", (str(scalar), int(size)), span=self._span(meta))
+
+    def matrix_template(self, meta: Any, items: list[Any]) -> ast.TypeSpec:
+        _, scalar, rows, cols = items
+        return ast.TypeSpec("matrix", (str(scalar), int(rows), int(cols)), span=self._span(meta))
+
+    def void_type(self, meta: Any, items: list[Any]) -> ast.TypeSpec:
+        return ast.TypeSpec("void", span=self._span(meta))
+
+    def string_type(self, meta: Any, items: list[Any]) -> ast.TypeSpec:
+        return ast.TypeSpec("string", span=self._span(meta))
+
+    def named_type(self, meta: Any, items: list[Any]) -> ast.TypeSpec:
+        return ast.TypeSpec(str(items[-1]), span=self._span(meta))
+
+    # ---- techniques
+
+    def technique(self, meta: Any, items: list[Any]) -> ast.Technique:
+        keyword, name, annotations, *passes = items
+        return ast.Technique(
+            str(keyword).lower(), _opt_str(name), annotations or (), tuple(passes),
+            span=self._span(meta),
+        )  # fmt: skip
+
+    def pass_(self, meta: Any, items: list[Any]) -> ast.Pass:
+        _, name, annotations, *states = items
+        return ast.Pass(_opt_str(name), annotations or (), tuple(states), span=self._span(meta))
+
+    def state_assign(self, meta: Any, items: list[Any]) -> ast.StateAssign:
+        name, index, value = items
+        index_value = None if index is None else int(str(index), 0)
+        return ast.StateAssign(name, index_value, value, span=self._span(meta))
+
+    def state_name(self, meta: Any, items: list[Any]) -> str:
+        return str(items[0])
+
+    def compile_shader(self, meta: Any, items: list[Any]) -> ast.CompileShader:
+        _, profile, entry, args = items
+        return ast.CompileShader(str(profile), str(entry), args or (), span=self._span(meta))
+
+    def texture_ref(self, meta: Any, items: list[Any]) -> ast.TextureRef:
+        return ast.TextureRef(str(items[0]), span=self._span(meta))
+
+    def null_value(self, meta: Any, items: list[Any]) -> ast.NullValue:
+        return ast.NullValue(span=self._span(meta))
+
+    # ---- statements
+
+    def block(self, meta: Any, items: list[Any]) -> ast.Block:
+        return ast.Block(tuple(items), span=self._span(meta))
+
+    def expr_stmt(self, meta: Any, items: list[Any]) -> ast.ExprStmt:
+        return ast.ExprStmt(items[0], span=self._span(meta))
+
+    def empty_stmt(self, meta: Any, items: list[Any]) -> ast.EmptyStmt:
+        return ast.EmptyStmt(span=self._span(meta))
+
+    def attributes(self, meta: Any, items: list[Any]) -> tuple[str, ...]:
+        return tuple(str(i) for i in items if isinstance(i, Token) and i.type == "IDENT")
+
+    def if_stmt(self, meta: Any, items: list[Any]) -> ast.If:
+        attributes, cond, then, otherwise = items
+        return ast.If(attributes, cond, then, otherwise, span=self._span(meta))
+
+    def for_stmt(self, meta: Any, items: list[Any]) -> ast.For:
+        attributes, init, cond, step, body = items
+        return ast.For(attributes, init, cond, step, body, span=self._span(meta))
+
+    def for_expr_init(self, meta: Any, items: list[Any]) -> ast.ExprStmt | None:
+        return None if items[0] is None else ast.ExprStmt(items[0], span=self._span(meta))
+
+    def while_stmt(self, meta: Any, items: list[Any]) -> ast.While:
+        attributes, cond, body = items
+        return ast.While(attributes, cond, body, span=self._span(meta))
+
+    def do_stmt(self, meta: Any, items: list[Any]) -> ast.DoWhile:
+        attributes, body, cond = items
+        return ast.DoWhile(attributes, body, cond, span=self._span(meta))
+
+    def return_stmt(self, meta: Any, items: list[Any]) -> ast.Return:
+        return ast.Return(items[0], span=self._span(meta))
+
+    def break_stmt(self, meta: Any, items: list[Any]) -> ast.Break:
+        return ast.Break(span=self._span(meta))
+
+    def continue_stmt(self, meta: Any, items: list[Any]) -> ast.Continue:
+        return ast.Continue(span=self._span(meta))
+
+    def discard_stmt(self, meta: Any, items: list[Any]) -> ast.Discard:
+        return ast.Discard(span=self._span(meta))
+
+    # ---- expressions
+
+    def comma(self, meta: Any, items: list[Any]) -> ast.Comma:
+        return ast.Comma(items[0], items[1], span=self._span(meta))
+
+    def assign(self, meta: Any, items: list[Any]) -> ast.Assign:
+        return ast.Assign("=", items[0], items[1], span=self._span(meta))
+
+    def compound_assign(self, meta: Any, items: list[Any]) -> ast.Assign:
+        target, op, value = items
+        return ast.Assign(str(op), target, value, span=self._span(meta))
+
+    def conditional(self, meta: Any, items: list[Any]) -> ast.Conditional:
+        return ast.Conditional(*items, span=self._span(meta))
+
+    def binary_op(self, meta: Any, items: list[Any]) -> ast.BinaryOp:
+        left, op, right = items
+        return ast.BinaryOp(str(op), left, right, span=self._span(meta))
+
+    def unary_op(self, meta: Any, items: list[Any]) -> ast.UnaryOp:
+        op, operand = items
+        return ast.UnaryOp(str(op), operand, span=self._span(meta))
+
+    def postfix_op(self, meta: Any, items: list[Any]) -> ast.PostfixOp:
+        operand, op = items
+        return ast.PostfixOp(str(op), operand, span=self._span(meta))
+
+    def cast(self, meta: Any, items: list[Any]) -> ast.Cast:
+        type_, dims, operand = items
+        return ast.Cast(type_, operand, span=self._span(meta))
+
+    def member(self, meta: Any, items: list[Any]) -> ast.Member:
+        return ast.Member(items[0], str(items[1]), span=self._span(meta))
+
+    def index(self, meta: Any, items: list[Any]) -> ast.Index:
+        return ast.Index(items[0], items[1], span=self._span(meta))
+
+    def call(self, meta: Any, items: list[Any]) -> ast.Call:
+        return ast.Call(str(items[0]), items[1] or (), span=self._span(meta))
+
+    def constructor(self, meta: Any, items: list[Any]) -> ast.Constructor:
+        return ast.Constructor(items[0], items[1] or (), span=self._span(meta))
+
+    def args(self, meta: Any, items: list[Any]) -> tuple[Any, ...]:
+        return tuple(items)
+
+    def name(self, meta: Any, items: list[Any]) -> ast.Name:
+        return ast.Name(str(items[0]), span=self._span(meta))
+
+    def int_literal(self, meta: Any, items: list[Any]) -> ast.Literal:
+        text = str(items[0])
+        return ast.Literal(int(text.rstrip("uUlL"), 0), "int", text, span=self._span(meta))
+
+    def float_literal(self, meta: Any, items: list[Any]) -> ast.Literal:
+        text = str(items[0])
+        return ast.Literal(float(text.rstrip("fFhHlL")), "float", text, span=self._span(meta))
+
+    def bool_literal(self, meta: Any, items: list[Any]) -> ast.Literal:
+        text = str(items[0])
+        return ast.Literal(text == "true", "bool", text, span=self._span(meta))
+
+    def __default__(self, data: Any, children: list[Any], meta: Any) -> Any:
+        if data == "pass":
+            return self.pass_(meta, children)
+        raise NotImplementedError(f"no AST builder for grammar rule {data!r}")
+
+
+def _opt_str(token: Any) -> str | None:
+    return None if token is None else str(token)
+
+
+__all__ = ["ToAst", "TypeNameLexer", "declared_type_names", "parse"]
+_ = Tree  # lark's Tree is the transformer's input type
