@@ -1,0 +1,566 @@
+"""The type checker's walk: resolves names, types every expression, and rewrites the tree so
+that every implicit HLSL conversion is an explicit `ast.Convert` node.
+
+The result is a `TypedModule` (see `typecheck/__init__.py`) holding the rewritten module and
+side tables from node to type, symbol and call target. Errors are collected (several per run)
+and raised together; warnings such as X3206 travel with the result.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import re
+from dataclasses import dataclass
+from typing import Any
+
+from fxcompat import ast
+from fxcompat.diagnostics import Code, DiagnosticSink
+from fxcompat.source import Span
+from fxcompat.typecheck.calls import Match, NoMatch, match_intrinsic, rank_user_overloads
+from fxcompat.typecheck.convert import Loss, assign_conversion, unify
+from fxcompat.typecheck.intrinsics import INTRINSICS, UNSUPPORTED, Intrinsic
+from fxcompat.typecheck.scope import Scope, Symbol, SymbolKind
+from fxcompat.types import (
+    BOOL,
+    FLOAT,
+    INT,
+    Array,
+    Kind,
+    Matrix,
+    Other,
+    Scalar,
+    Struct,
+    StructField,
+    Type,
+    Vector,
+    is_numeric,
+    kind_of,
+    parse_builtin,
+    with_kind,
+)
+
+ERROR = Other("<error>")  # the type of an expression that already produced a diagnostic
+_SWIZZLE_SETS = ("xyzw", "rgba")
+_MATRIX_ELEMENT = re.compile(r"^(?:_m([0-3])([0-3]))+$|^(?:_([1-4])([1-4]))+$")
+_ARITHMETIC = {"+", "-", "*", "/", "%"}
+_COMPARISON = {"<", ">", "<=", ">=", "==", "!="}
+_LOGICAL = {"&&", "||"}
+_BITWISE = {"&", "|", "^", "<<", ">>"}
+
+
+@dataclass(frozen=True, slots=True)
+class IntrinsicCall:
+    intrinsic: Intrinsic
+    match: Match
+
+
+@dataclass(frozen=True, slots=True)
+class UserCall:
+    function: FunctionInfo
+
+
+@dataclass(slots=True)
+class FunctionInfo:
+    # One user function: its (rewritten) declaration, parameter symbols and return type.
+    decl: ast.FunctionDecl
+    params: tuple[Symbol, ...]
+    return_type: Type
+
+
+class Checker:
+    """Walks a module once; see `check()` in the package for the entry point."""
+
+    def __init__(self) -> None:
+        self.sink = DiagnosticSink()
+        self.types: dict[int, Type] = {}
+        self.symbols: dict[int, Symbol] = {}
+        self.calls: dict[int, IntrinsicCall | UserCall] = {}
+        self.keep: list[Any] = []  # every typed node, so ids in the tables stay unique
+        self.structs: dict[str, Struct] = {}
+        self.typedefs: dict[str, Type] = {}
+        self.globals = Scope()
+        self.global_decls: dict[str, ast.VarDecl] = {}
+        self.functions: dict[str, list[FunctionInfo]] = {}
+        self.function_of_decl: dict[int, FunctionInfo] = {}
+        self.current: FunctionInfo | None = None
+
+    # ---- bookkeeping
+
+    def typed(self, node: Any, t: Type) -> Any:
+        self.types[id(node)] = t
+        self.keep.append(node)
+        return node
+
+    def convert(self, expr: Any, src: Type, dst: Type, what: str) -> Any:
+        """`expr` converted to `dst` with a Convert node, or a diagnostic if HLSL forbids it."""
+        if src == dst or ERROR in (src, dst):
+            return expr
+        conversion = assign_conversion(src, dst)
+        if conversion is None:
+            self.sink.error(
+                Code.TYPE_MISMATCH, f"cannot implicitly convert from '{src}' to '{dst}'", expr.span
+            )
+            return expr
+        if conversion.loss is Loss.TRUNCATE:
+            noun = "matrix" if isinstance(src, Matrix) else "vector"
+            self.sink.warn(
+                Code.IMPLICIT_TRUNCATION,
+                f"implicit truncation of {noun} type ('{src}' to '{dst}' in {what})",
+                expr.span,
+            )
+        return self.typed(ast.Convert(expr, str(dst), span=expr.span), dst)
+
+    def resolve_type(self, spec: ast.TypeSpec) -> Type:
+        builtin = parse_builtin(spec.name, spec.params)
+        if builtin is not None:
+            return builtin
+        if spec.name in self.structs:
+            return self.structs[spec.name]
+        if spec.name in self.typedefs:
+            return self.typedefs[spec.name]
+        self.sink.error(Code.UNDECLARED, f"undeclared type {spec.name!r}", spec.span)
+        return ERROR
+
+    def with_dims(self, t: Type, dims: tuple[Any, ...]) -> Type:
+        for dim in reversed(dims):
+            length = self.constant_int(dim)
+            t = Array(t, length if length is not None else 0)
+        return t
+
+    def constant_int(self, expr: Any) -> int | None:
+        if isinstance(expr, ast.Literal) and expr.kind == "int":
+            return int(expr.value)
+        if expr is not None:
+            self.sink.error(Code.UNSUPPORTED, "array size must be an integer literal", expr.span)
+        return None
+
+    # ---- module level
+
+    def check_module(self, module: ast.Module) -> ast.Module:
+        decls = [self.check_decl(d) for d in module.decls]
+        return dataclasses.replace(module, decls=tuple(d for d in decls if d is not None))
+
+    def check_decl(self, decl: Any) -> Any:
+        if isinstance(decl, ast.StructDecl):
+            self.declare_struct(decl)
+        elif isinstance(decl, ast.TypedefDecl):
+            self.typedefs[decl.name] = self.with_dims(self.resolve_type(decl.type), decl.array_dims)
+        elif isinstance(decl, ast.DeclStmt):
+            return dataclasses.replace(decl, decls=tuple(self.check_global(d) for d in decl.decls))
+        elif isinstance(decl, ast.FunctionDecl):
+            return self.check_function(decl)
+        return decl
+
+    def declare_struct(self, decl: ast.StructDecl) -> None:
+        fields = []
+        for f in decl.fields:
+            t = self.with_dims(self.resolve_type(f.type), f.array_dims)
+            fields.append(StructField(f.name, t, f.semantic, f.modifiers))
+        self.structs[decl.name] = Struct(decl.name, tuple(fields))
+
+    def check_global(self, decl: ast.VarDecl) -> ast.VarDecl:
+        t = self.with_dims(self.resolve_type(decl.type), decl.array_dims)
+        kind = SymbolKind.STATIC if "static" in decl.storage else SymbolKind.GLOBAL
+        const = "const" in decl.storage or "const" in decl.type.modifiers
+        symbol = Symbol(decl.name, kind, t, decl.span, const, decl.semantic)
+        if self.globals.declare(symbol) is not None:
+            self.sink.error(Code.REDEFINITION, f"redefinition of {decl.name!r}", decl.span)
+        self.global_decls[decl.name] = decl
+        self.scope = self.globals
+        init = decl.init
+        if init is not None and not isinstance(init, ast.SamplerStateBlock):
+            init = self.initializer(init, t)
+        return dataclasses.replace(decl, init=init)
+
+    def initializer(self, init: Any, t: Type) -> Any:
+        if isinstance(init, ast.InitList):
+            return self.init_list(init, t)
+        value, vt = self.expr(init)
+        return self.convert(value, vt, t, "initialization")
+
+    def init_list(self, init: ast.InitList, t: Type) -> ast.InitList:
+        items = []
+        for item in init.items:
+            if isinstance(item, ast.InitList):
+                items.append(self.init_list(item, t))
+                continue
+            value, vt = self.expr(item)
+            items.append(value)
+            if not is_numeric(vt) and vt != ERROR:
+                self.sink.error(Code.TYPE_MISMATCH, f"cannot initialize from '{vt}'", item.span)
+        return self.typed(dataclasses.replace(init, items=tuple(items)), t)  # type: ignore[no-any-return]
+
+    # ---- functions
+
+    def check_function(self, decl: ast.FunctionDecl) -> ast.FunctionDecl:
+        scope = self.globals.child()
+        params = []
+        for p in decl.params:
+            t = self.with_dims(self.resolve_type(p.type), p.array_dims)
+            symbol = Symbol(p.name, SymbolKind.PARAM, t, p.span, semantic=p.semantic,
+                            modifiers=p.modifiers)  # fmt: skip
+            if scope.declare(symbol) is not None:
+                self.sink.error(Code.REDEFINITION, f"redefinition of parameter {p.name!r}", p.span)
+            params.append(symbol)
+        info = FunctionInfo(decl, tuple(params), self.resolve_type(decl.return_type))
+        self.functions.setdefault(decl.name, []).append(info)
+        if decl.body is None:
+            return decl
+        self.current = info
+        body = self.block(decl.body, scope)
+        self.current = None
+        info.decl = dataclasses.replace(decl, body=body)
+        self.function_of_decl[id(info.decl)] = info
+        self.keep.append(info.decl)
+        return info.decl
+
+    # ---- statements
+
+    def block(self, block: ast.Block, scope: Scope) -> ast.Block:
+        inner = scope.child()
+        return dataclasses.replace(block, stmts=tuple(self.stmt(s, inner) for s in block.stmts))
+
+    def stmt(self, stmt: Any, scope: Scope) -> Any:
+        method = getattr(self, "stmt_" + type(stmt).__name__, None)
+        if method is None:
+            return stmt  # EmptyStmt, Break, Continue, Discard carry nothing to check
+        self.scope = scope
+        return method(stmt, scope)
+
+    def stmt_Block(self, stmt: ast.Block, scope: Scope) -> ast.Block:
+        return self.block(stmt, scope)
+
+    def stmt_DeclStmt(self, stmt: ast.DeclStmt, scope: Scope) -> ast.DeclStmt:
+        return dataclasses.replace(stmt, decls=tuple(self.local(d, scope) for d in stmt.decls))
+
+    def local(self, decl: ast.VarDecl, scope: Scope) -> ast.VarDecl:
+        t = self.with_dims(self.resolve_type(decl.type), decl.array_dims)
+        self.scope = scope
+        init = None if decl.init is None else self.initializer(decl.init, t)
+        const = "const" in decl.storage or "const" in decl.type.modifiers
+        symbol = Symbol(decl.name, SymbolKind.LOCAL, t, decl.span, const)
+        if scope.declare(symbol) is not None:
+            self.sink.error(Code.REDEFINITION, f"redefinition of {decl.name!r}", decl.span)
+        new = dataclasses.replace(decl, init=init)
+        self.symbols[id(new)] = symbol
+        self.keep.append(new)
+        return new
+
+    def stmt_ExprStmt(self, stmt: ast.ExprStmt, scope: Scope) -> ast.ExprStmt:
+        return dataclasses.replace(stmt, expr=self.expr(stmt.expr)[0])
+
+    def stmt_Return(self, stmt: ast.Return, scope: Scope) -> ast.Return:
+        assert self.current is not None
+        expected = self.current.return_type
+        if stmt.value is None:
+            if expected != Other("void"):
+                self.sink.error(Code.MISSING_RETURN, "function must return a value", stmt.span)
+            return stmt
+        value, t = self.expr(stmt.value)
+        return dataclasses.replace(stmt, value=self.convert(value, t, expected, "return"))
+
+    def condition(self, expr: Any) -> Any:
+        value, t = self.expr(expr)
+        if t == ERROR:
+            return value
+        if not (isinstance(t, Scalar) or (isinstance(t, Vector) and t.size == 1)):
+            self.sink.error(Code.TYPE_MISMATCH, f"condition must be a scalar, not '{t}'", expr.span)
+            return value
+        return self.convert(value, t, BOOL, "condition")
+
+    def stmt_If(self, stmt: ast.If, scope: Scope) -> ast.If:
+        cond = self.condition(stmt.cond)
+        then = self.stmt(stmt.then, scope.child())
+        otherwise = None if stmt.otherwise is None else self.stmt(stmt.otherwise, scope.child())
+        return dataclasses.replace(stmt, cond=cond, then=then, otherwise=otherwise)
+
+    def stmt_For(self, stmt: ast.For, scope: Scope) -> ast.For:
+        inner = scope.child()
+        init = None if stmt.init is None else self.stmt(stmt.init, inner)
+        self.scope = inner
+        cond = None if stmt.cond is None else self.condition(stmt.cond)
+        step = None if stmt.step is None else self.expr(stmt.step)[0]
+        body = self.stmt(stmt.body, inner.child())
+        return dataclasses.replace(stmt, init=init, cond=cond, step=step, body=body)
+
+    def stmt_While(self, stmt: ast.While, scope: Scope) -> ast.While:
+        cond = self.condition(stmt.cond)
+        return dataclasses.replace(stmt, cond=cond, body=self.stmt(stmt.body, scope.child()))
+
+    def stmt_DoWhile(self, stmt: ast.DoWhile, scope: Scope) -> ast.DoWhile:
+        body = self.stmt(stmt.body, scope.child())
+        self.scope = scope
+        return dataclasses.replace(stmt, body=body, cond=self.condition(stmt.cond))
+
+    # ---- expressions
+
+    scope: Scope
+
+    def expr(self, expr: Any) -> tuple[Any, Type]:
+        """Check `expr`; returns the rewritten expression and its type."""
+        if not hasattr(self, "scope"):
+            self.scope = self.globals
+        method = getattr(self, "expr_" + type(expr).__name__, None)
+        if method is None:
+            self.sink.error(Code.UNSUPPORTED, f"unsupported expression {type(expr).__name__}",
+                            expr.span)  # fmt: skip
+            return expr, ERROR
+        new, t = method(expr)
+        return self.typed(new, t), t
+
+    def expr_Literal(self, expr: ast.Literal) -> tuple[Any, Type]:
+        return expr, {"int": INT, "float": FLOAT, "bool": BOOL}[expr.kind]
+
+    def expr_Name(self, expr: ast.Name) -> tuple[Any, Type]:
+        symbol = self.scope.lookup(expr.ident)
+        if symbol is None:
+            self.sink.error(Code.UNDECLARED, f"undeclared identifier {expr.ident!r}", expr.span)
+            return expr, ERROR
+        self.symbols[id(expr)] = symbol
+        return expr, symbol.type
+
+    def expr_UnaryOp(self, expr: ast.UnaryOp) -> tuple[Any, Type]:
+        operand, t = self.expr(expr.operand)
+        new = dataclasses.replace(expr, operand=operand)
+        if t == ERROR:
+            return new, ERROR
+        if not is_numeric(t):
+            self.sink.error(Code.TYPE_MISMATCH, f"operator {expr.op!r} on '{t}'", expr.span)
+            return new, ERROR
+        assert isinstance(t, Scalar | Vector | Matrix)
+        if expr.op == "!":
+            return new, with_kind(t, Kind.BOOL)
+        if expr.op in ("++", "--"):
+            self.require_lvalue(operand)
+        return new, t
+
+    def expr_PostfixOp(self, expr: ast.PostfixOp) -> tuple[Any, Type]:
+        operand, t = self.expr(expr.operand)
+        self.require_lvalue(operand)
+        return dataclasses.replace(expr, operand=operand), t
+
+    def expr_BinaryOp(self, expr: ast.BinaryOp) -> tuple[Any, Type]:
+        left, lt = self.expr(expr.left)
+        right, rt = self.expr(expr.right)
+        if ERROR in (lt, rt):
+            return dataclasses.replace(expr, left=left, right=right), ERROR
+        common = unify(lt, rt)
+        if common is None:
+            self.sink.error(Code.TYPE_MISMATCH,
+                            f"operator {expr.op!r} cannot combine '{lt}' and '{rt}'", expr.span)  # fmt: skip
+            return dataclasses.replace(expr, left=left, right=right), ERROR
+        operand_type, _ = common
+        if expr.op in _LOGICAL:
+            operand_type = with_kind(operand_type, Kind.BOOL)
+        what = f"operator {expr.op!r}"
+        left = self.convert(left, lt, operand_type, what)
+        right = self.convert(right, rt, operand_type, what)
+        result: Type = operand_type
+        if expr.op in _COMPARISON:
+            result = with_kind(operand_type, Kind.BOOL)
+        return dataclasses.replace(expr, left=left, right=right), result
+
+    def expr_Assign(self, expr: ast.Assign) -> tuple[Any, Type]:
+        target, tt = self.expr(expr.target)
+        value, vt = self.expr(expr.value)
+        self.require_lvalue(target)
+        value = self.convert(value, vt, tt, "assignment")
+        return dataclasses.replace(expr, target=target, value=value), tt
+
+    def expr_Conditional(self, expr: ast.Conditional) -> tuple[Any, Type]:
+        cond = self.condition(expr.cond)
+        then, a = self.expr(expr.then)
+        otherwise, b = self.expr(expr.otherwise)
+        if ERROR in (a, b):
+            return dataclasses.replace(expr, cond=cond, then=then, otherwise=otherwise), ERROR
+        common = unify(a, b)
+        t: Type = a if a == b else (common[0] if common else ERROR)
+        if t == ERROR:
+            self.sink.error(Code.TYPE_MISMATCH, f"'?:' branches '{a}' and '{b}' differ", expr.span)
+        else:
+            then = self.convert(then, a, t, "'?:'")
+            otherwise = self.convert(otherwise, b, t, "'?:'")
+        return dataclasses.replace(expr, cond=cond, then=then, otherwise=otherwise), t
+
+    def expr_Comma(self, expr: ast.Comma) -> tuple[Any, Type]:
+        left, _ = self.expr(expr.left)
+        right, t = self.expr(expr.right)
+        return dataclasses.replace(expr, left=left, right=right), t
+
+    def expr_Constructor(self, expr: ast.Constructor) -> tuple[Any, Type]:
+        t = self.resolve_type(expr.type)
+        args = []
+        total = 0
+        for a in expr.args:
+            value, at = self.expr(a)
+            args.append(value)
+            if at != ERROR and not is_numeric(at):
+                self.sink.error(Code.TYPE_MISMATCH, f"cannot build '{t}' from '{at}'", a.span)
+            total += _components(at)
+        new = dataclasses.replace(expr, args=tuple(args))
+        expected = _components(t)
+        if t != ERROR and total != expected and not (total == 1 and len(args) == 1):
+            self.sink.error(
+                Code.TYPE_MISMATCH,
+                f"'{t}' needs {expected} components, the arguments give {total}",
+                expr.span,
+            )
+        return new, t
+
+    def expr_Cast(self, expr: ast.Cast) -> tuple[Any, Type]:
+        t = self.resolve_type(expr.type)
+        operand, ot = self.expr(expr.operand)
+        new = dataclasses.replace(expr, operand=operand)
+        if ERROR in (t, ot):
+            return new, t
+        if isinstance(t, Struct) and is_numeric(ot) and _components(ot) == 1:
+            return new, t  # (Struct)0: every member set to the scalar
+        if not (is_numeric(t) and is_numeric(ot)) and t != ot:
+            self.sink.error(Code.TYPE_MISMATCH, f"cannot cast '{ot}' to '{t}'", expr.span)
+        return new, t
+
+    def expr_Member(self, expr: ast.Member) -> tuple[Any, Type]:
+        obj, t = self.expr(expr.obj)
+        new = dataclasses.replace(expr, obj=obj)
+        if t == ERROR:
+            return new, ERROR
+        if isinstance(t, Struct):
+            member = t.field(expr.name)
+            if member is None:
+                self.sink.error(Code.UNDECLARED,
+                                f"'{t}' has no member {expr.name!r}", expr.span)  # fmt: skip
+                return new, ERROR
+            return new, member.type
+        result = _swizzle_type(t, expr.name)
+        if result is None:
+            self.sink.error(Code.BAD_SWIZZLE, f"invalid subscript {expr.name!r} on '{t}'", expr.span)
+            return new, ERROR
+        return new, result
+
+    def expr_Index(self, expr: ast.Index) -> tuple[Any, Type]:
+        obj, t = self.expr(expr.obj)
+        index, it = self.expr(expr.index)
+        if it != ERROR and kind_of(it) is not None:
+            index = self.convert(index, it, INT, "index")
+        new = dataclasses.replace(expr, obj=obj, index=index)
+        if isinstance(t, Array):
+            return new, t.element
+        if isinstance(t, Matrix):
+            return new, _vector_or_scalar(t.kind, t.cols)
+        if isinstance(t, Vector):
+            return new, Scalar(t.kind)
+        if t != ERROR:
+            self.sink.error(Code.BAD_INDEX, f"cannot index '{t}'", expr.span)
+        return new, ERROR
+
+    def expr_InitList(self, expr: ast.InitList) -> tuple[Any, Type]:
+        self.sink.error(Code.SYNTAX, "a '{...}' list is only allowed in an initializer", expr.span)
+        return expr, ERROR
+
+    def expr_StringLiteral(self, expr: ast.StringLiteral) -> tuple[Any, Type]:
+        return expr, Other("string")
+
+    def expr_Call(self, expr: ast.Call) -> tuple[Any, Type]:
+        checked = [self.expr(a) for a in expr.args]
+        args = [a for a, _ in checked]
+        types = [t for _, t in checked]
+        if ERROR in types:
+            return dataclasses.replace(expr, args=tuple(args)), ERROR
+        if expr.callee in self.functions:
+            return self.user_call(expr, args, types)
+        if expr.callee in INTRINSICS:
+            return self.intrinsic_call(expr, INTRINSICS[expr.callee], args, types)
+        if expr.callee in UNSUPPORTED:
+            self.sink.error(Code.UNSUPPORTED,
+                            f"intrinsic {expr.callee!r} is not supported on GLSL 330", expr.span)  # fmt: skip
+        else:
+            self.sink.error(Code.UNDECLARED, f"undeclared identifier {expr.callee!r}", expr.span)
+        return dataclasses.replace(expr, args=tuple(args)), ERROR
+
+    def intrinsic_call(
+        self, expr: ast.Call, intrinsic: Intrinsic, args: list[Any], types: list[Type]
+    ) -> tuple[Any, Type]:
+        try:
+            match = match_intrinsic(intrinsic, types)
+        except NoMatch as exc:
+            self.sink.error(Code.NO_MATCHING_OVERLOAD, f"{intrinsic.name}: {exc}", expr.span)
+            return dataclasses.replace(expr, args=tuple(args)), ERROR
+        what = f"argument of {intrinsic.name!r}"
+        args = [self.convert(a, t, p, what) for a, t, p in zip(args, types, match.params, strict=True)]
+        new = dataclasses.replace(expr, args=tuple(args))
+        self.calls[id(new)] = IntrinsicCall(intrinsic, match)
+        return new, match.result
+
+    def user_call(self, expr: ast.Call, args: list[Any], types: list[Type]) -> tuple[Any, Type]:
+        overloads = self.functions[expr.callee]
+        candidates = [
+            ([p.type for p in f.params], sum(p.default is not None for p in f.decl.params))
+            for f in overloads
+        ]
+        best = rank_user_overloads(candidates, types)
+        if best is None:
+            spelled = ", ".join(str(t) for t in types)
+            self.sink.error(Code.NO_MATCHING_OVERLOAD,
+                            f"no overload of {expr.callee!r} takes ({spelled})", expr.span)  # fmt: skip
+            return dataclasses.replace(expr, args=tuple(args)), ERROR
+        info = overloads[best]
+        what = f"argument of {expr.callee!r}"
+        args = [self.convert(a, t, p.type, what) for a, t, p in zip(args, types, info.params, strict=False)]
+        new = dataclasses.replace(expr, args=tuple(args))
+        self.calls[id(new)] = UserCall(info)
+        return new, info.return_type
+
+    def require_lvalue(self, expr: Any) -> None:
+        base = expr
+        while isinstance(base, ast.Member | ast.Index):
+            base = base.obj
+        symbol = self.symbols.get(id(base)) if isinstance(base, ast.Name) else None
+        if symbol is None and isinstance(base, ast.Name):
+            return  # undeclared: already reported
+        if symbol is None or symbol.const or symbol.kind is SymbolKind.GLOBAL:
+            what = "a uniform parameter" if symbol and symbol.kind is SymbolKind.GLOBAL else "this"
+            self.sink.error(Code.NOT_LVALUE, f"cannot assign to {what} (not an l-value)", expr.span)
+
+
+def _components(t: Type) -> int:
+    from fxcompat.types import component_count
+
+    return component_count(t)
+
+
+def _vector_or_scalar(kind: Kind, size: int) -> Type:
+    return Vector(kind, size) if size > 1 else Scalar(kind)
+
+
+def _swizzle_type(t: Type, name: str) -> Type | None:
+    if isinstance(t, Matrix):
+        return _matrix_element_type(t, name)
+    if not isinstance(t, Scalar | Vector) or not 1 <= len(name) <= 4:
+        return None
+    size = t.size if isinstance(t, Vector) else 1
+    for letters in _SWIZZLE_SETS:
+        if all(c in letters[:size] for c in name):
+            return _vector_or_scalar(t.kind, len(name)) if len(name) > 1 else Scalar(t.kind)
+    return None
+
+
+def _matrix_element_type(t: Matrix, name: str) -> Type | None:
+    """Type of `._m01`/`._12` selections (one or more elements) on a matrix, or None."""
+    if not _MATRIX_ELEMENT.match(name):
+        return None
+    elements = matrix_elements(name)
+    if any(r >= t.rows or c >= t.cols for r, c in elements) or len(elements) > 4:
+        return None
+    return _vector_or_scalar(t.kind, len(elements))
+
+
+def matrix_elements(name: str) -> list[tuple[int, int]]:
+    """Zero-based (row, col) pairs of a matrix member name: '_m01' or '_12' sequences."""
+    zero = re.findall(r"_m([0-3])([0-3])", name)
+    if zero:
+        return [(int(r), int(c)) for r, c in zero]
+    return [(int(r) - 1, int(c) - 1) for r, c in re.findall(r"_([1-4])([1-4])", name)]
+
+
+def span_of(node: Any) -> Span:
+    return getattr(node, "span", ast.NO_SPAN)

@@ -1,0 +1,124 @@
+"""The HLSL intrinsic table: every intrinsic fxcompat knows, as data.
+
+Each entry lists its overloads as parameter patterns and a return pattern; the checker
+(`typecheck.calls`) matches a call against them and the GLSL lowering (`glsl.lower`) reads the
+`glsl` template. Patterns:
+
+- ``T``  any numeric shape (scalar, vector, matrix); all ``T`` arguments of one call are unified
+  the way HLSL unifies binary operands (scalars splat, larger vectors are truncated with X3206),
+  and the kind is promoted to float.
+- ``N``  like ``T`` but the scalar kind is kept (abs, min, max, clamp, sign work on ints too).
+- ``V``  a vector (a scalar counts as a 1-vector), unified like ``T``; float.
+- ``S``  a float scalar.
+- a type keyword (``float2``, ``sampler2D``): the argument is converted to exactly that type.
+
+Return patterns are the same letters, ``B`` (bool with the unified shape), ``SB`` (bool scalar)
+or a keyword. ``mul`` has a rule of its own (``special="mul"``) since its result shape depends on
+which operand is a matrix.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True, slots=True)
+class Overload:
+    params: tuple[str, ...]
+    returns: str
+
+
+@dataclass(frozen=True, slots=True)
+class Intrinsic:
+    # name: HLSL spelling; overloads: candidate signatures; glsl: a template where {0}, {1}...
+    # are the lowered arguments; special: a rule name for shape logic the patterns cannot say;
+    # stages: which shader stages may call it ('vs', 'ps').
+    name: str
+    overloads: tuple[Overload, ...]
+    glsl: str
+    special: str | None = None
+    stages: tuple[str, ...] = ("vs", "ps")
+
+
+def _one(name: str, params: str, returns: str, glsl: str, **extra: object) -> Intrinsic:
+    overload = Overload(tuple(params.split()) if params else (), returns)
+    return Intrinsic(name, (overload,), glsl, **extra)  # type: ignore[arg-type]
+
+
+def _unary(name: str, glsl: str | None = None) -> Intrinsic:
+    return _one(name, "T", "T", f"{glsl or name}({{0}})")
+
+
+_ENTRIES = [
+    # ---- component-wise math
+    *(
+        _unary(n)
+        for n in (
+            "sin cos tan asin acos atan sinh cosh tanh exp exp2 log log2 sqrt floor ceil "
+            "radians degrees"
+        ).split()
+    ),
+    _unary("rsqrt", "inversesqrt"),
+    _unary("frac", "fract"),
+    _unary("round", "roundEven"),
+    _unary("trunc"),
+    _one("log10", "T", "T", "(log2({0}) * 0.30102999566398120)"),
+    _one("saturate", "T", "T", "fx_saturate({0})"),
+    _one("abs", "N", "N", "abs({0})"),
+    _one("sign", "N", "N", "sign({0})"),
+    _one("min", "N N", "N", "min({0}, {1})"),
+    _one("max", "N N", "N", "max({0}, {1})"),
+    _one("clamp", "N N N", "N", "clamp({0}, {1}, {2})"),
+    _one("pow", "T T", "T", "pow({0}, {1})"),
+    _one("fmod", "T T", "T", "fx_fmod({0}, {1})"),
+    _one("atan2", "T T", "T", "atan({0}, {1})"),
+    _one("step", "T T", "T", "step({0}, {1})"),
+    _one("lerp", "T T T", "T", "mix({0}, {1}, {2})"),
+    _one("smoothstep", "T T T", "T", "smoothstep({0}, {1}, {2})"),
+    _one("ldexp", "T T", "T", "({0} * exp2({1}))"),
+    _one("isnan", "T", "B", "isnan({0})"),
+    _one("isinf", "T", "B", "isinf({0})"),
+    _one("any", "N", "SB", "fx_any({0})"),
+    _one("all", "N", "SB", "fx_all({0})"),
+    # ---- geometry
+    _one("dot", "V V", "S", "dot({0}, {1})"),
+    _one("cross", "float3 float3", "float3", "cross({0}, {1})"),
+    _one("length", "V", "S", "length({0})"),
+    _one("distance", "V V", "S", "distance({0}, {1})"),
+    _one("normalize", "V", "V", "normalize({0})"),
+    _one("reflect", "V V", "V", "reflect({0}, {1})"),
+    _one("refract", "V V S", "V", "refract({0}, {1}, {2})"),
+    _one("faceforward", "V V V", "V", "faceforward({0}, {1}, {2})"),
+    _one("mul", "T T", "T", "", special="mul"),
+    _one("transpose", "T", "T", "transpose({0})", special="transpose"),
+    _one("determinant", "T", "S", "determinant({0})", special="determinant"),
+    # ---- textures (D3D9 combined samplers)
+    _one("tex1D", "sampler1D float", "float4", "texture({0}, {1})", stages=("ps",)),
+    _one("tex2D", "sampler2D float2", "float4", "texture({0}, {1})", stages=("ps",)),
+    _one("tex3D", "sampler3D float3", "float4", "texture({0}, {1})", stages=("ps",)),
+    _one("texCUBE", "samplerCUBE float3", "float4", "texture({0}, {1})", stages=("ps",)),
+    _one("tex2Dlod", "sampler2D float4", "float4", "textureLod({0}, {1}.xy, {1}.w)"),
+    _one("texCUBElod", "samplerCUBE float4", "float4", "textureLod({0}, {1}.xyz, {1}.w)"),
+    _one(
+        "tex2Dbias", "sampler2D float4", "float4", "texture({0}, {1}.xy, {1}.w)", stages=("ps",)
+    ),
+    _one("tex2Dproj", "sampler2D float4", "float4", "textureProj({0}, {1})", stages=("ps",)),
+    _one(
+        "tex2Dgrad",
+        "sampler2D float2 float2 float2",
+        "float4",
+        "textureGrad({0}, {1}, {2}, {3})",
+    ),
+    # ---- derivatives and fragment control
+    _one("ddx", "T", "T", "dFdx({0})", stages=("ps",)),
+    # The vertex shader flips y so image row 0 is the top row; GL window y then runs down
+    # the image like D3D screen y, so dFdy has ddy's sign.
+    _one("ddy", "T", "T", "dFdy({0})", stages=("ps",)),
+    _one("fwidth", "T", "T", "fwidth({0})", stages=("ps",)),
+    _one("clip", "T", "void", "fx_clip({0})", stages=("ps",)),
+]
+
+INTRINSICS: dict[str, Intrinsic] = {entry.name: entry for entry in _ENTRIES}
+
+# Intrinsics fxcompat knows but cannot lower; a call names them in an "unsupported" error.
+UNSUPPORTED = frozenset({"noise", "tex1Dgrad", "tex3Dgrad", "texCUBEgrad", "abort", "errorf"})
