@@ -68,6 +68,7 @@ def _parser() -> Lark:
         propagate_positions=True,
         maybe_placeholders=True,
         postlex=_NamesPlaceholder(),
+        cache=True,
     )
 
 

@@ -1,0 +1,66 @@
+"""The front half composed: `.fx` file -> preprocessed text -> AST -> typed module -> effect
+model -> GLSL per pass, with each stage timed (the demo prints the times).
+
+`compile_effect` is what the API, the CLI and the runtime call; every stage raises `FxError`
+on the user's mistakes, so nothing here catches anything.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from fxcompat.diagnostics import Diagnostic, DiagnosticSink
+from fxcompat.effect import EffectModel, build
+from fxcompat.glsl import Translation, translate_effect
+from fxcompat.parse import parse
+from fxcompat.preprocess import Preprocessed, preprocess
+from fxcompat.typecheck import TypedModule, check
+
+
+@dataclass(frozen=True)
+class CompiledEffect:
+    # Every stage's output for one effect file, and how long each stage took (seconds).
+    preprocessed: Preprocessed
+    typed: TypedModule
+    model: EffectModel
+    translation: Translation
+    warnings: tuple[Diagnostic, ...]
+    timings: dict[str, float] = field(default_factory=dict)
+
+
+def compile_effect(
+    path: str | os.PathLike[str],
+    *,
+    defines: Mapping[str, str] | None = None,
+    include_dirs: Sequence[str | os.PathLike[str]] = (),
+) -> CompiledEffect:
+    """Run every front-end stage on the effect at `path`; raises FxError on errors."""
+    timings: dict[str, float] = {}
+    start = time.perf_counter()
+
+    def lap(stage: str) -> None:
+        nonlocal start
+        now = time.perf_counter()
+        timings[stage] = now - start
+        start = now
+
+    pre = preprocess(path, defines=defines, include_dirs=include_dirs)
+    lap("preprocess")
+    module = parse(pre)
+    lap("parse")
+    typed = check(module)
+    lap("typecheck")
+    sink = DiagnosticSink()
+    model = build(typed, sink, name=Path(path).stem)
+    sink.raise_if_errors()
+    lap("effect")
+    file_ids = {f.name: i for i, f in enumerate(pre.files)}
+    translation = translate_effect(model, sink, file_ids)
+    sink.raise_if_errors()
+    lap("glsl")
+    warnings = (*typed.warnings, *sink.warnings)
+    return CompiledEffect(pre, typed, model, translation, warnings, timings)

@@ -1,0 +1,170 @@
+"""GLSL 330 core from a checked effect: `translate_effect(model) -> Translation`.
+
+One vertex and one fragment shader per pass, each holding only what its entry point reaches,
+plus the pass's `Interface` (attributes by semantic, uniforms, samplers and texture units,
+renames) and the list of adaptations made (truncations, renames, convention fixes) that the
+CLI reports.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from fxcompat.diagnostics import Code, Diagnostic, DiagnosticSink
+from fxcompat.effect.model import EffectModel, Pass, ShaderRef
+from fxcompat.glsl.generator import GLSL330, Naming
+from fxcompat.glsl.interface import EntryWrapper, Interface, SamplerBinding, Uniform, Varying
+from fxcompat.glsl.program import (
+    choose_names,
+    global_text,
+    helper_text,
+    reachable,
+    stage_text,
+    struct_text,
+)
+from fxcompat.typecheck import FunctionInfo, SymbolKind, TypedModule
+from fxcompat.types import Sampler, Texture, Type
+
+CONVENTIONS = (
+    "HLSL row-major matrices are held transposed in GLSL (column i = row i); every mul() "
+    "swaps its operands and matrices upload in XNA memory order",
+    "clip-space z is remapped from D3D's [0,1] to GL's [-1,1]",
+    "y is flipped in the vertex shader and the front face swapped, so image row 0 is the top "
+    "row and texture coordinate (0,0) is the top-left texel, as in D3D",
+)
+
+
+@dataclass(frozen=True)
+class PassGLSL:
+    # The two shaders of one pass and the interface the runtime binds them through.
+    technique: str
+    name: str
+    vertex: str
+    fragment: str
+    interface: Interface
+    adaptations: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class Translation:
+    # Every pass of every technique, plus the file-level adaptations and warnings.
+    effect: EffectModel
+    passes: tuple[PassGLSL, ...]
+    warnings: tuple[Diagnostic, ...] = field(default=())
+
+    def pass_(self, technique: str, name: str) -> PassGLSL:
+        for p in self.passes:
+            if p.technique == technique and p.name == name:
+                return p
+        raise KeyError(f"{technique}/{name}")
+
+    @property
+    def adaptations(self) -> tuple[str, ...]:
+        seen: dict[str, None] = {}
+        for p in self.passes:
+            seen.update(dict.fromkeys(p.adaptations))
+        return tuple(seen)
+
+
+def translate_effect(model: EffectModel, sink: DiagnosticSink, file_ids: dict[str, int]) -> Translation:
+    """Translate every pass of `model`; errors and warnings go to `sink`."""
+    passes = []
+    for technique in model.techniques:
+        for p in technique.passes:
+            translated = translate_pass(model, technique.name, p, sink, file_ids)
+            if translated is not None:
+                passes.append(translated)
+    return Translation(model, tuple(passes), tuple(sink.warnings))
+
+
+def translate_pass(
+    model: EffectModel, technique: str, p: Pass, sink: DiagnosticSink, file_ids: dict[str, int]
+) -> PassGLSL | None:
+    typed: TypedModule = model.typed
+    if p.vertex is None or p.pixel is None:
+        sink.error(Code.UNSUPPORTED,
+                   f"pass {p.name!r} needs both a vertex and a pixel shader on GLSL 330", p.span)  # fmt: skip
+        return None
+    vs_info, ps_info = typed.function(p.vertex.entry), typed.function(p.pixel.entry)
+    if vs_info is None or ps_info is None:
+        return None  # the effect builder already reported the missing entry point
+    interface = Interface()
+    vertex, vs_naming = _stage(model, p.vertex, vs_info, interface, sink, file_ids, None)
+    varyings = {v.semantic: v for v in interface.varyings}
+    varying_types = _varying_types(vs_info, interface)
+    fragment, ps_naming = _stage(model, p.pixel, ps_info, interface, sink, file_ids,
+                                 (varyings, varying_types))  # fmt: skip
+    interface.renames = {**vs_naming.renames, **ps_naming.renames}
+    adaptations = _adaptations(typed, interface, p)
+    return PassGLSL(technique, p.name, vertex, fragment, interface, adaptations)
+
+
+def _varying_types(vs_info: FunctionInfo, interface: Interface) -> dict[str, Type]:
+    from fxcompat.glsl.interface import _slots
+
+    types: dict[str, Type] = {}
+    for slot in _slots("r", vs_info.return_type, vs_info.decl.semantic):
+        types[slot.semantic] = slot.type
+    for param in vs_info.params:
+        if "out" in param.modifiers or "inout" in param.modifiers:
+            for slot in _slots("r", param.type, param.semantic):
+                types[slot.semantic] = slot.type
+    return types
+
+
+def _stage(
+    model: EffectModel,
+    shader: ShaderRef,
+    info: FunctionInfo,
+    interface: Interface,
+    sink: DiagnosticSink,
+    file_ids: dict[str, int],
+    pixel_inputs: tuple[dict[str, Varying], dict[str, Type]] | None,
+) -> tuple[str, Naming]:
+    typed: TypedModule = model.typed
+    parts = reachable(typed, info)
+    naming = choose_names(parts, typed)
+    generator = GLSL330(typed, naming, file_ids)
+    functions = [generator.function(f) for f in parts.functions]
+    globals_ = [g for s in parts.globals if (g := global_text(s, typed, generator))]
+    _record_uniforms(model, parts.globals, naming, interface)
+    wrapper = EntryWrapper(info, naming.functions.get(id(info), info.decl.name), naming.structs,
+                           shader.args, sink, shader.span)  # fmt: skip
+    if pixel_inputs is None:
+        decls, main = wrapper.vertex_main(interface)
+    else:
+        decls, main = wrapper.pixel_main(interface, *pixel_inputs)
+    body = "\n".join(functions)
+    structs = [struct_text(s, naming) for s in parts.structs]
+    sections = [helper_text(body), structs, globals_, decls, functions, main]
+    return stage_text(generator.VERSION, sections), naming
+
+
+def _record_uniforms(model: EffectModel, used: list, naming: Naming, interface: Interface) -> None:  # type: ignore[type-arg]
+    known = {u.name for u in interface.uniforms} | {s.sampler for s in interface.samplers}
+    for symbol in used:
+        if symbol.kind is not SymbolKind.GLOBAL or symbol.name in known:
+            continue
+        if isinstance(symbol.type, Texture):
+            continue
+        glsl_name = naming.symbol(symbol)
+        if isinstance(symbol.type, Sampler):
+            state = model.samplers.get(symbol.name)
+            texture = state.texture if state else None
+            unit = len(interface.samplers)
+            interface.samplers.append(SamplerBinding(symbol.name, glsl_name, texture, unit))
+        else:
+            interface.uniforms.append(Uniform(symbol.name, glsl_name, symbol.type))
+
+
+def _adaptations(typed: TypedModule, interface: Interface, p: Pass) -> tuple[str, ...]:
+    notes = [w.render(snippet=False) for w in typed.warnings]
+    notes += [f"{what} renamed to {new!r} (reserved in GLSL)" for what, new in interface.renames.items()]
+    notes += list(CONVENTIONS)
+    for binding in interface.samplers:
+        notes.append(f"sampler {binding.sampler!r} reads texture parameter {binding.texture!r} "
+                     f"on unit {binding.unit}")  # fmt: skip
+    return tuple(notes)
+
+
+__all__ = ["CONVENTIONS", "PassGLSL", "Translation", "translate_effect", "translate_pass"]

@@ -1,0 +1,302 @@
+"""Semantics to GLSL in/out variables, and the `main()` that wraps each HLSL entry point.
+
+The HLSL entry function is emitted as an ordinary GLSL function; `main()` fills its parameters
+from attributes (VS) or varyings (PS), calls it, and stores the results. Vertex inputs are
+matched by semantic, so two inputs naming one semantic (the lecture's `input.Normal : NORMAL0`
+and `float3 Normal : NORMAL`) read one attribute. Varyings are named by semantic
+(`v_TEXCOORD1`), so the stages meet by semantic rather than by struct; every semantic is carried
+(NORMAL and TANGENT outputs too), and matrices take consecutive locations as GLSL gives them.
+The VS output position goes through the one D3D -> GL clip-space fix-up (`POSITION_FIXUP`).
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from fxcompat.diagnostics import Code, DiagnosticSink
+from fxcompat.glsl.lower import float_text, glsl_type
+from fxcompat.source import Span
+from fxcompat.typecheck import FunctionInfo, Symbol
+from fxcompat.types import FLOAT, VOID, Kind, Matrix, Scalar, Struct, Type, Vector, component_count
+
+# D3D clip space has z in [0, w]; GL wants [-w, w]. Rendering goes to a framebuffer whose row 0
+# must be the image's top row (D3D's), so y is negated and the runtime swaps the front face.
+POSITION_FIXUP = (
+    "vec4(fx_position.x, -fx_position.y, 2.0 * fx_position.z - fx_position.w, fx_position.w)"
+)
+
+FLOAT4 = Vector(Kind.FLOAT, 4)
+_POSITION_SEMANTICS = {"POSITION0", "SV_POSITION0"}
+_DEFAULT_INDEX = re.compile(r"^([A-Z_]+?)(\d*)$")
+
+
+def normalize_semantic(semantic: str) -> str:
+    """`NORMAL` -> `NORMAL0`, `sv_target` -> `SV_TARGET0`, `COLOR1` unchanged."""
+    match = _DEFAULT_INDEX.match(semantic.upper())
+    if not match:
+        return semantic.upper()
+    name, index = match.groups()
+    return f"{name}{index or 0}"
+
+
+def output_semantic(semantic: str) -> str:
+    """Pixel-shader output semantic in D3D9 terms: SV_TARGETn is COLORn, SV_DEPTH is DEPTH."""
+    sem = normalize_semantic(semantic)
+    if sem.startswith("SV_TARGET"):
+        return "COLOR" + sem[len("SV_TARGET") :]
+    return "DEPTH0" if sem in ("SV_DEPTH0", "DEPTH0") else sem
+
+
+@dataclass(frozen=True, slots=True)
+class Attribute:
+    # A vertex input: its semantic, GLSL name, GLSL type and explicit location.
+    semantic: str
+    name: str
+    glsl_type: str
+    components: int
+    location: int
+
+
+@dataclass(frozen=True, slots=True)
+class Varying:
+    semantic: str
+    name: str
+    glsl_type: str
+    flat: bool = False
+
+
+@dataclass(frozen=True, slots=True)
+class FragmentOutput:
+    semantic: str
+    name: str
+    location: int
+
+
+@dataclass(frozen=True, slots=True)
+class Uniform:
+    # An effect parameter as the shaders see it: HLSL name, GLSL name, HLSL type.
+    name: str
+    glsl_name: str
+    type: Type
+
+
+@dataclass(frozen=True, slots=True)
+class SamplerBinding:
+    # A sampler uniform: the HLSL sampler, its GLSL name, the texture parameter it reads
+    # (from `Texture = <Name>`), and the texture unit the runtime binds.
+    sampler: str
+    glsl_name: str
+    texture: str | None
+    unit: int
+
+
+@dataclass
+class Interface:
+    """Everything the runtime needs to feed one pass's program."""
+
+    attributes: list[Attribute] = field(default_factory=list)
+    varyings: list[Varying] = field(default_factory=list)
+    outputs: list[FragmentOutput] = field(default_factory=list)
+    uniforms: list[Uniform] = field(default_factory=list)
+    samplers: list[SamplerBinding] = field(default_factory=list)
+    renames: dict[str, str] = field(default_factory=dict)
+
+    def attribute(self, semantic: str) -> Attribute | None:
+        return next((a for a in self.attributes if a.semantic == semantic), None)
+
+
+@dataclass
+class _Slot:
+    # One scalar/vector/matrix value an entry point reads or writes: where it lives in the
+    # HLSL call (`access`, e.g. 'a0.TexCoord'), its semantic and type.
+    access: str
+    semantic: str
+    type: Type
+    flat: bool = False
+
+
+def _slots(root: str, t: Type, semantic: str | None, flat: bool = False) -> list[_Slot]:
+    """Flatten a parameter or return value into per-semantic slots (structs recursively)."""
+    if isinstance(t, Struct):
+        out = []
+        for f in t.fields:
+            nested_flat = flat or "nointerpolation" in f.modifiers
+            out += _slots(f"{root}.{f.name}", f.type, f.semantic or semantic, nested_flat)
+        return out
+    if semantic is None:
+        return []
+    return [_Slot(root, normalize_semantic(semantic), t, flat)]
+
+
+def _converted(source: str, src: Type, dst: Type) -> str:
+    """GLSL reading `source` (of `src`) as `dst`: truncation, widening with D3D's defaults."""
+    if src == dst:
+        return source
+    src_n, dst_n = component_count(src), component_count(dst)
+    dst_name = glsl_type(dst)
+    if isinstance(dst, Matrix) or isinstance(src, Matrix):
+        return f"{dst_name}({source})"
+    if dst_n == src_n:
+        return f"{dst_name}({source})"
+    if dst_n < src_n:
+        picked = source + "." + "xyzw"[:dst_n] if src_n > 1 else source
+        return picked if dst_n > 1 else f"{dst_name}({picked})"
+    # Missing components read as D3D's defaults (0, 0, 0, 1).
+    fill = ", ".join(float_text(0.0 if i < 3 else 1.0) for i in range(src_n, dst_n))
+    return f"{dst_name}({source}, {fill})"
+
+
+def _largest(types: list[Type]) -> Type:
+    return max(types, key=component_count)
+
+
+class EntryWrapper:
+    """Builds the in/out declarations and `main()` for one entry point."""
+
+    def __init__(self, info: FunctionInfo, function_name: str, struct_names: dict[str, str],
+                 args: tuple[object, ...], sink: DiagnosticSink, span: Span):  # fmt: skip
+        self.info = info
+        self.function_name = function_name
+        self.struct_names = struct_names
+        self.sink = sink
+        self.span = span
+        self.locals = [f"fx_arg{i}" for i in range(len(info.params))]
+        self.compile_args = list(args)
+
+    def _inputs(self) -> list[tuple[Symbol, str, list[_Slot]]]:
+        out = []
+        for param, local in zip(self.info.params, self.locals, strict=True):
+            if "out" in param.modifiers and "inout" not in param.modifiers:
+                continue
+            out.append((param, local, _slots(local, param.type, param.semantic)))
+        return out
+
+    def _outputs(self) -> list[_Slot]:
+        slots = _slots("fx_result", self.info.return_type, self.info.decl.semantic)
+        for param, local in zip(self.info.params, self.locals, strict=True):
+            if "out" in param.modifiers or "inout" in param.modifiers:
+                slots += _slots(local, param.type, param.semantic)
+        return slots
+
+    def _call(self) -> list[str]:
+        lines = [f"    {glsl_type(p.type, self.struct_names)} {n};"
+                 for p, n in zip(self.info.params, self.locals, strict=True)]  # fmt: skip
+        uniform_params = [
+            (p, n) for p, n in zip(self.info.params, self.locals, strict=True)
+            if "uniform" in p.modifiers
+        ]  # fmt: skip
+        for (param, name), value in zip(uniform_params, self.compile_args, strict=False):
+            lines.append(f"    {name} = {_constant(value, param.type)};")
+        call = f"{self.function_name}({', '.join(self.locals)})"
+        if self.info.return_type == VOID:
+            lines.append(f"    {call};")
+        else:
+            ret = glsl_type(self.info.return_type, self.struct_names)
+            lines.append(f"    {ret} fx_result = {call};")
+        return lines
+
+    def vertex_main(self, interface: Interface) -> tuple[list[str], list[str]]:
+        """(declarations, main lines) for a vertex shader entry."""
+        by_semantic: dict[str, list[Type]] = {}
+        inputs = self._inputs()
+        for _, _, slots in inputs:
+            for slot in slots:
+                by_semantic.setdefault(slot.semantic, []).append(slot.type)
+        decls = []
+        for location, (semantic, types) in enumerate(by_semantic.items()):
+            t = _largest(types)
+            name = f"a_{semantic}"
+            interface.attributes.append(
+                Attribute(semantic, name, glsl_type(t), component_count(t), location)
+            )
+            decls.append(f"layout(location = {location}) in {glsl_type(t)} {name};")
+        body = self._call()
+        fills = [f"    {s.access} = {_converted(f'a_{s.semantic}', _largest(by_semantic[s.semantic]), s.type)};"
+                 for _, _, slots in inputs for s in slots]  # fmt: skip
+        body = body[: len(self.locals)] + fills + body[len(self.locals) :]
+        outs = self._vertex_outputs(interface, decls)
+        return decls, ["void main()", "{", *body, *outs, "}"]
+
+    def _vertex_outputs(self, interface: Interface, decls: list[str]) -> list[str]:
+        lines = []
+        wrote_position = False
+        for slot in self._outputs():
+            if slot.semantic in _POSITION_SEMANTICS:
+                lines.append(f"    vec4 fx_position = {_converted(slot.access, slot.type, FLOAT4)};")
+                lines.append(f"    gl_Position = {POSITION_FIXUP};")
+                wrote_position = True
+                continue
+            name = f"v_{slot.semantic}"
+            flat = "flat " if slot.flat or _is_integer(slot.type) else ""
+            decls.append(f"{flat}out {glsl_type(slot.type)} {name};")
+            interface.varyings.append(Varying(slot.semantic, name, glsl_type(slot.type), bool(flat)))
+            lines.append(f"    {name} = {slot.access};")
+        if not wrote_position:
+            self.sink.error(Code.BAD_SEMANTIC,
+                            f"vertex shader {self.info.decl.name!r} writes no POSITION output",
+                            self.span)  # fmt: skip
+        return lines
+
+    def pixel_main(self, interface: Interface, varyings: dict[str, Varying],
+                   varying_types: dict[str, Type]) -> tuple[list[str], list[str]]:  # fmt: skip
+        """(declarations, main lines) for a pixel shader entry reading the VS varyings."""
+        decls: list[str] = []
+        fills = []
+        declared: set[str] = set()
+        for _, _, slots in self._inputs():
+            for slot in slots:
+                fills.append(f"    {slot.access} = {self._pixel_input(slot, varyings, varying_types, decls, declared)};")
+        body = self._call()
+        body = body[: len(self.locals)] + fills + body[len(self.locals) :]
+        outs = []
+        for slot in self._outputs():
+            semantic = output_semantic(slot.semantic)
+            if semantic == "DEPTH0":
+                outs.append(f"    gl_FragDepth = {_converted(slot.access, slot.type, FLOAT)};")
+                continue
+            if not semantic.startswith("COLOR"):
+                self.sink.error(Code.BAD_SEMANTIC,
+                                f"pixel shader output semantic {slot.semantic!r} is not a colour or depth",
+                                self.span)  # fmt: skip
+                continue
+            location = int(semantic[len("COLOR") :])
+            name = f"o_{semantic}"
+            decls.append(f"layout(location = {location}) out vec4 {name};")
+            interface.outputs.append(FragmentOutput(semantic, name, location))
+            outs.append(f"    {name} = {_converted(slot.access, slot.type, FLOAT4)};")
+        return decls, ["void main()", "{", *body, *outs, "}"]
+
+    def _pixel_input(self, slot: _Slot, varyings: dict[str, Varying], varying_types: dict[str, Type],
+                     decls: list[str], declared: set[str]) -> str:  # fmt: skip
+        if slot.semantic in _POSITION_SEMANTICS or slot.semantic == "VPOS0":
+            # D3D pixel coordinates: row 0 is the top row, which our flipped framebuffer keeps.
+            position = "vec4(gl_FragCoord.xy, gl_FragCoord.z, 1.0 / gl_FragCoord.w)"
+            return _converted(position, FLOAT4, slot.type)
+        if slot.semantic == "VFACE0":
+            return _converted("(gl_FrontFacing ? 1.0 : -1.0)", FLOAT, slot.type)
+        varying = varyings.get(slot.semantic)
+        if varying is None:
+            self.sink.warn(Code.BAD_SEMANTIC,
+                           f"pixel shader reads {slot.semantic} but the vertex shader does not write it; it reads as 0",
+                           self.span)  # fmt: skip
+            return f"{glsl_type(slot.type)}(0)"
+        if varying.name not in declared:
+            declared.add(varying.name)
+            flat = "flat " if varying.flat else ""
+            decls.append(f"{flat}in {varying.glsl_type} {varying.name};")
+        return _converted(varying.name, varying_types[slot.semantic], slot.type)
+
+
+def _constant(value: object, t: Type) -> str:
+    values = value if isinstance(value, tuple) else (value,)
+    kind_float = isinstance(t, Scalar | Vector | Matrix) and t.kind.is_float
+    parts = [float_text(float(v)) if kind_float else str(int(v)) for v in values]  # type: ignore[call-overload]
+    if len(parts) == 1:
+        return parts[0] if not isinstance(t, Vector | Matrix) else f"{glsl_type(t)}({parts[0]})"
+    return f"{glsl_type(t)}({', '.join(parts)})"
+
+
+def _is_integer(t: Type) -> bool:
+    return isinstance(t, Scalar | Vector) and not t.kind.is_float
+

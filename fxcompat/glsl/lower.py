@@ -1,0 +1,304 @@
+"""HLSL -> GLSL meaning: every rewrite that changes how an expression is spelled, and the
+matrix convention, stated once here.
+
+**Matrix convention.** An HLSL `floatRxC M` (R rows, C columns, `M[i]` = row i, `mul(v, M)` =
+row vector times matrix) is held in GLSL as `matRxC G` whose column i is HLSL row i, i.e.
+G = Mᵀ. The type names coincide (`float4x3` -> `mat4x3`: 4 columns of vec3), `M[i]` is `G[i]`,
+`M._m12` is `G[1][2]`, HLSL constructors list rows exactly where GLSL lists columns, and every
+`mul` swaps its operands: `mul(v, M)` -> `G * v`, `mul(M, v)` -> `v * G`, `mul(A, B)` ->
+`G_B * G_A`. Truncating a matrix keeps the upper-left part in both languages (`mat3x4(G)` is
+HLSL's upper three rows). The runtime uploads an XNA `Matrix` (row-major memory, row vectors)
+as is: GLSL reads it column by column, which is row by row of M. `runtime/effect.py` relies on
+this paragraph.
+
+Each `lower_<what>` takes a checked HLSL node (types known through the `TypedModule`) and
+returns GLSL-level nodes (`GlslCall`, `GlslOp`, `GlslSwizzle`, `GlslLiteral`, `GlslTemplate`)
+whose operands are still HLSL nodes; the generator prints them and lowers the operands in turn.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from fxcompat import ast
+from fxcompat.typecheck import IntrinsicCall, TypedModule, UserCall, matrix_elements
+from fxcompat.types import (
+    Array,
+    Kind,
+    Matrix,
+    Other,
+    Sampler,
+    Scalar,
+    Struct,
+    Texture,
+    Type,
+    Vector,
+    is_numeric,
+)
+
+NO_SPAN = ast.NO_SPAN
+
+
+@dataclass(frozen=True, slots=True)
+class GlslCall:
+    # name(args): a GLSL constructor or built-in function, printed verbatim.
+    name: str
+    args: tuple[Any, ...]
+    span: Any = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@dataclass(frozen=True, slots=True)
+class GlslOp:
+    # left op right with GLSL's meaning of op.
+    op: str
+    left: Any
+    right: Any
+    span: Any = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@dataclass(frozen=True, slots=True)
+class GlslSwizzle:
+    # operand.components (xyzw letters).
+    operand: Any
+    components: str
+    span: Any = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@dataclass(frozen=True, slots=True)
+class GlslIndex:
+    # operand[index] with a constant index.
+    operand: Any
+    index: int
+    span: Any = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@dataclass(frozen=True, slots=True)
+class GlslLiteral:
+    # A literal already spelled in GLSL.
+    text: str
+    span: Any = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@dataclass(frozen=True, slots=True)
+class GlslTemplate:
+    # An intrinsic's GLSL template from the table, '{0}'... replaced by the printed args.
+    template: str
+    args: tuple[Any, ...]
+    span: Any = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+# ---- types -----------------------------------------------------------------------------------
+
+_SCALAR_GLSL = {
+    Kind.BOOL: "bool",
+    Kind.INT: "int",
+    Kind.UINT: "uint",
+    Kind.HALF: "float",
+    Kind.FLOAT: "float",
+    Kind.DOUBLE: "float",
+}
+_VECTOR_PREFIX = {Kind.BOOL: "b", Kind.INT: "i", Kind.UINT: "u"}
+_SAMPLER_GLSL = {"": "sampler2D", "1D": "sampler1D", "2D": "sampler2D", "3D": "sampler3D",
+                 "CUBE": "samplerCube", "STATE": "sampler2D"}  # fmt: skip
+
+
+def glsl_type(t: Type, struct_names: dict[str, str] | None = None) -> str:
+    """The GLSL spelling of an HLSL type (arrays give the element type; see array_suffix)."""
+    if isinstance(t, Scalar) or (isinstance(t, Vector) and t.size == 1):
+        return _SCALAR_GLSL[t.kind]
+    if isinstance(t, Vector):
+        return f"{_VECTOR_PREFIX.get(t.kind, '')}vec{t.size}"
+    if isinstance(t, Matrix):
+        # GLSL has float matrices only; int/bool matrices become float (an adaptation).
+        return f"mat{t.rows}" if t.rows == t.cols else f"mat{t.rows}x{t.cols}"
+    if isinstance(t, Array):
+        return glsl_type(t.element, struct_names)
+    if isinstance(t, Struct):
+        return (struct_names or {}).get(t.name, t.name)
+    if isinstance(t, Sampler | Texture):
+        return _SAMPLER_GLSL[t.dim]
+    assert isinstance(t, Other)
+    return t.name
+
+
+def array_suffix(t: Type) -> str:
+    """'[N]' per array dimension of `t` (GLSL puts sizes after the name)."""
+    suffix = ""
+    while isinstance(t, Array):
+        suffix += f"[{t.length}]"
+        t = t.element
+    return suffix
+
+
+def float_text(value: float) -> str:
+    """A float literal GLSL reads back exactly (repr round-trips; always has '.' or 'e')."""
+    if value != value or value in (float("inf"), float("-inf")):
+        return {"nan": "(0.0 / 0.0)", "inf": "(1.0 / 0.0)", "-inf": "(-1.0 / 0.0)"}[repr(value)]
+    text = repr(float(value))
+    return text if ("." in text or "e" in text) else text + ".0"
+
+
+def zero_of(t: Type, struct_names: dict[str, str] | None = None, value: str = "0.0") -> Any:
+    """A GLSL expression filling every component of `t` with `value` (`(T)0` in HLSL)."""
+    if isinstance(t, Struct):
+        return GlslCall(glsl_type(t, struct_names), tuple(zero_of(f.type, struct_names, value)
+                                                          for f in t.fields))  # fmt: skip
+    if isinstance(t, Array):
+        element = zero_of(t.element, struct_names, value)
+        return GlslCall(glsl_type(t, struct_names) + "[]", (element,) * t.length)
+    scalar = GlslCall(_SCALAR_GLSL[t.kind], (GlslLiteral(value),)) if is_numeric(t) else None
+    assert isinstance(t, Scalar | Vector | Matrix) and scalar is not None
+    return splat(scalar, t)
+
+
+# ---- conversions -----------------------------------------------------------------------------
+
+
+def splat(expr: Any, t: Scalar | Vector | Matrix) -> Any:
+    """A scalar expression repeated over every component of `t` (HLSL's scalar promotion)."""
+    if isinstance(t, Scalar) or (isinstance(t, Vector) and t.size == 1):
+        return GlslCall(glsl_type(t), (expr,))
+    if isinstance(t, Vector):
+        return GlslCall(glsl_type(t), (expr,))
+    # GLSL matN(x) puts x on the diagonal only; HLSL fills every element.
+    column = GlslCall(f"vec{t.cols}", (expr,))
+    return GlslCall(glsl_type(t), (column,) * t.rows)
+
+
+def lower_conversion(expr: Any, src: Type, dst: Type) -> Any:
+    """`expr` of type `src` as a value of `dst`: truncation, splat, kind change.
+
+    Before: `float3 n = tex2D(s, uv);`   After: `vec3 n = texture(s, uv).xyz;`
+    """
+    if not (is_numeric(src) and is_numeric(dst)):
+        return expr
+    assert isinstance(src, Scalar | Vector | Matrix) and isinstance(dst, Scalar | Vector | Matrix)
+    if isinstance(expr, ast.Literal) and _is_scalar(src) and _is_scalar(dst):
+        return _convert_literal(expr, dst.kind)
+    if _is_scalar(src):
+        return splat(expr, dst) if not _is_scalar(dst) else _kind_cast(expr, src, dst)
+    if _is_scalar(dst):
+        first = GlslIndex(GlslIndex(expr, 0), 0) if isinstance(src, Matrix) else GlslSwizzle(expr, "x")
+        return _kind_cast(first, Scalar(src.kind), dst)
+    if isinstance(src, Vector) and isinstance(dst, Vector):
+        narrowed = expr if src.size == dst.size else GlslSwizzle(expr, "xyzw"[: dst.size])
+        return _kind_cast(narrowed, Vector(src.kind, dst.size), dst)
+    return GlslCall(glsl_type(dst), (expr,))
+
+
+def _is_scalar(t: Type) -> bool:
+    return isinstance(t, Scalar) or (isinstance(t, Vector) and t.size == 1)
+
+
+def _kind_cast(expr: Any, src: Scalar | Vector, dst: Scalar | Vector) -> Any:
+    if glsl_type(src) == glsl_type(dst):
+        return expr
+    return GlslCall(glsl_type(dst), (expr,))
+
+
+def _convert_literal(literal: ast.Literal, kind: Kind) -> GlslLiteral:
+    value = literal.value
+    if kind is Kind.BOOL:
+        return GlslLiteral("true" if value else "false")
+    if kind.is_float:
+        return GlslLiteral(float_text(float(value)))
+    number = int(value)
+    return GlslLiteral(f"{number}u" if kind is Kind.UINT else str(number))
+
+
+def lower_cast(expr: ast.Cast, typed: TypedModule, struct_names: dict[str, str]) -> Any:
+    """`(T)x`: a numeric conversion without the warning, or `(Struct)0` zero-construction."""
+    dst = typed.type_of(expr)
+    src = typed.type_of(expr.operand)
+    if isinstance(dst, Struct):
+        return zero_of(dst, struct_names, _scalar_text(expr.operand))
+    return lower_conversion(expr.operand, src, dst)
+
+
+def _scalar_text(expr: Any) -> str:
+    if isinstance(expr, ast.Literal):
+        return float_text(float(expr.value))
+    return "0.0"
+
+
+# ---- calls -----------------------------------------------------------------------------------
+
+
+def lower_call(expr: ast.Call, typed: TypedModule) -> Any:
+    """An intrinsic call as its table template, `mul` by the matrix convention above."""
+    target = typed.call_target(expr)
+    if isinstance(target, UserCall):
+        return None
+    assert isinstance(target, IntrinsicCall)
+    if target.intrinsic.special == "mul":
+        return lower_mul(expr, typed)
+    return GlslTemplate(target.intrinsic.glsl, expr.args, span=expr.span)
+
+
+def lower_mul(expr: ast.Call, typed: TypedModule) -> Any:
+    """`mul(a, b)` -> GLSL with the operands swapped (G = Mᵀ); vector·vector is `dot`.
+
+    Before: `mul(worldPosition, View)`   After: `View * worldPosition`
+    """
+    a, b = expr.args
+    ta, tb = typed.type_of(a), typed.type_of(b)
+    if _is_scalar(ta) or _is_scalar(tb):
+        return GlslOp("*", a, b, span=expr.span)
+    if isinstance(ta, Vector) and isinstance(tb, Vector):
+        return GlslCall("dot", (a, b), span=expr.span)
+    return GlslOp("*", b, a, span=expr.span)
+
+
+# ---- operators and members -------------------------------------------------------------------
+
+_VECTOR_COMPARE = {
+    "<": "lessThan",
+    ">": "greaterThan",
+    "<=": "lessThanEqual",
+    ">=": "greaterThanEqual",
+    "==": "equal",
+    "!=": "notEqual",
+}
+
+
+def lower_binary(expr: ast.BinaryOp, typed: TypedModule) -> Any:
+    """Operators whose GLSL spelling differs: vector comparisons, matrix `*`, float `%`."""
+    operand = typed.type_of(expr.left)
+    if isinstance(operand, Vector) and operand.size > 1 and expr.op in _VECTOR_COMPARE:
+        return GlslCall(_VECTOR_COMPARE[expr.op], (expr.left, expr.right), span=expr.span)
+    if isinstance(operand, Matrix) and expr.op == "*":
+        return GlslCall("matrixCompMult", (expr.left, expr.right), span=expr.span)
+    if expr.op == "%" and isinstance(operand, Scalar | Vector) and operand.kind.is_float:
+        return GlslCall("fx_fmod", (expr.left, expr.right), span=expr.span)
+    return None
+
+
+def lower_unary(expr: ast.UnaryOp, typed: TypedModule) -> Any:
+    """`!v` on a bool vector is GLSL's `not(v)`."""
+    t = typed.type_of(expr.operand)
+    if expr.op == "!" and isinstance(t, Vector) and t.size > 1:
+        return GlslCall("not", (expr.operand,), span=expr.span)
+    return None
+
+
+def lower_conditional(expr: ast.Conditional, typed: TypedModule) -> Any:
+    """A vector condition selects per component (`mix` with a bool vector in GLSL)."""
+    t = typed.type_of(expr.cond)
+    if isinstance(t, Vector) and t.size > 1:
+        return GlslCall("mix", (expr.otherwise, expr.then, expr.cond), span=expr.span)
+    return None
+
+
+def lower_member(expr: ast.Member, typed: TypedModule) -> Any:
+    """Matrix elements `._m12`/`._23` and swizzles of scalars, which GLSL 330 lacks."""
+    t = typed.type_of(expr.obj)
+    if isinstance(t, Matrix):
+        picks = [GlslIndex(GlslIndex(expr.obj, r), c) for r, c in matrix_elements(expr.name)]
+        if len(picks) == 1:
+            return picks[0]
+        return GlslCall(glsl_type(typed.type_of(expr)), tuple(picks), span=expr.span)
+    if _is_scalar(t) and not isinstance(t, Struct):
+        result = typed.type_of(expr)
+        return expr.obj if _is_scalar(result) else GlslCall(glsl_type(result), (expr.obj,))
+    return None

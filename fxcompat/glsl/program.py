@@ -1,0 +1,195 @@
+"""One shader stage of one pass as a complete GLSL program text.
+
+Owns what goes into a stage: the functions its entry point reaches (nothing else is emitted,
+as fxc optimizes them away), the uniforms, samplers, statics and structs those functions use,
+the names that avoid GLSL's reserved words, the helper functions for HLSL intrinsics GLSL lacks,
+and the assembly with the in/out declarations and `main()` from `interface.EntryWrapper`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from fxcompat import ast
+from fxcompat.glsl.generator import GLSL330, Naming
+from fxcompat.glsl.lower import array_suffix, glsl_type
+from fxcompat.glsl.names import needs_rename, safe_name
+from fxcompat.typecheck import FunctionInfo, SymbolKind, TypedModule, UserCall
+from fxcompat.typecheck.scope import Symbol
+from fxcompat.types import Array, Sampler, Struct, Texture, Type
+
+_GEN_TYPES = ("float", "vec2", "vec3", "vec4")
+
+
+def _helper_saturate(t: str) -> str:
+    # D3D10+ saturate maps NaN to 0; GLSL clamp leaves NaN undefined, so compare explicitly.
+    zero, one = f"{t}(0.0)", f"{t}(1.0)"
+    if t == "float":
+        return f"float fx_saturate(float x) {{ return x > 0.0 ? min(x, 1.0) : 0.0; }}"
+    return f"{t} fx_saturate({t} x) {{ return mix({zero}, min(x, {one}), greaterThan(x, {zero})); }}"
+
+
+def _helper_fmod(t: str) -> str:
+    # HLSL fmod truncates toward zero like C; GLSL mod floors.
+    return f"{t} fx_fmod({t} a, {t} b) {{ return a - b * trunc(a / b); }}"
+
+
+def _helper_any(t: str) -> str:
+    if t == "float":
+        return "bool fx_any(float x) { return x != 0.0; }"
+    return f"bool fx_any({t} x) {{ return any(notEqual(x, {t}(0.0))); }}"
+
+
+def _helper_all(t: str) -> str:
+    if t == "float":
+        return "bool fx_all(float x) { return x != 0.0; }"
+    return f"bool fx_all({t} x) {{ return all(notEqual(x, {t}(0.0))); }}"
+
+
+def _helper_clip(t: str) -> str:
+    if t == "float":
+        return "void fx_clip(float x) { if (x < 0.0) discard; }"
+    return f"void fx_clip({t} x) {{ if (any(lessThan(x, {t}(0.0)))) discard; }}"
+
+
+HELPERS = {
+    "fx_saturate": _helper_saturate,
+    "fx_fmod": _helper_fmod,
+    "fx_any": _helper_any,
+    "fx_all": _helper_all,
+    "fx_clip": _helper_clip,
+}
+
+
+@dataclass
+class StageParts:
+    """The reachable pieces of one stage, in module order."""
+
+    functions: list[FunctionInfo] = field(default_factory=list)
+    globals: list[Symbol] = field(default_factory=list)
+    structs: list[Struct] = field(default_factory=list)
+    locals: list[Symbol] = field(default_factory=list)
+
+
+def reachable(typed: TypedModule, entry: FunctionInfo) -> StageParts:
+    """The functions `entry` calls (transitively, callees first) and what they use."""
+    parts = StageParts()
+    seen_functions: set[int] = set()
+    seen_symbols: set[int] = set()
+
+    def visit_function(info: FunctionInfo) -> None:
+        if id(info) in seen_functions:
+            return
+        seen_functions.add(id(info))
+        for node in ast.walk(info.decl):
+            if isinstance(node, ast.Call):
+                target = typed.call_target(node)
+                if isinstance(target, UserCall):
+                    visit_function(target.function)
+            symbol = typed.symbol_of(node) if isinstance(node, ast.Name | ast.VarDecl) else None
+            if symbol is not None and id(symbol) not in seen_symbols:
+                seen_symbols.add(id(symbol))
+                target_list = parts.locals if symbol.kind is SymbolKind.LOCAL else parts.globals
+                if symbol.kind in (SymbolKind.LOCAL, SymbolKind.GLOBAL, SymbolKind.STATIC):
+                    target_list.append(symbol)
+        parts.functions.append(info)
+
+    visit_function(entry)
+    order = {name: i for i, name in enumerate(typed.global_decls)}
+    parts.globals.sort(key=lambda s: order.get(s.name, 0))
+    parts.structs = _structs_used(parts, typed)
+    return parts
+
+
+def _structs_used(parts: StageParts, typed: TypedModule) -> list[Struct]:
+    found: dict[str, Struct] = {}
+
+    def add(t: Type) -> None:
+        while isinstance(t, Array):
+            t = t.element
+        if isinstance(t, Struct) and t.name not in found:
+            for f in t.fields:
+                add(f.type)
+            found[t.name] = t
+
+    for info in parts.functions:
+        add(info.return_type)
+        for p in info.params:
+            add(p.type)
+    for symbol in parts.locals + parts.globals:
+        add(symbol.type)
+    order = list(typed.structs)
+    return sorted(found.values(), key=lambda s: order.index(s.name) if s.name in order else 0)
+
+
+def choose_names(parts: StageParts, typed: TypedModule) -> Naming:
+    """GLSL names for everything the stage declares; renames only what GLSL reserves."""
+    naming = Naming()
+    taken = {s.name for s in parts.globals} | {s.name for s in parts.locals}
+    taken |= {f.decl.name for f in parts.functions} | {s.name for s in parts.structs}
+    for info in parts.functions:
+        taken |= {p.name for p in info.params}
+
+    def pick(key: int, name: str, table: dict[int, str], what: str) -> None:
+        if needs_rename(name):
+            new = safe_name(name, taken)
+            taken.add(new)
+            table[key] = new
+            naming.renames[f"{what} {name!r}"] = new
+
+    for symbol in parts.globals:
+        pick(id(symbol), symbol.name, naming.symbols, "parameter")
+    for info in parts.functions:
+        pick(id(info), info.decl.name, naming.functions, "function")
+        for p in info.params:
+            pick(id(p), p.name, naming.symbols, f"parameter of {info.decl.name}")
+    for symbol in parts.locals:
+        pick(id(symbol), symbol.name, naming.symbols, "local")
+    for struct in parts.structs:
+        if needs_rename(struct.name):
+            naming.structs[struct.name] = safe_name(struct.name, taken)
+        for f in struct.fields:
+            if needs_rename(f.name):
+                naming.fields[f.name] = safe_name(f.name, taken)
+                naming.renames[f"member {f.name!r}"] = naming.fields[f.name]
+    return naming
+
+
+def struct_text(struct: Struct, naming: Naming) -> str:
+    lines = [f"struct {naming.structs.get(struct.name, struct.name)}", "{"]
+    for f in struct.fields:
+        name = naming.fields.get(f.name, f.name)
+        lines.append(f"    {glsl_type(f.type, naming.structs)} {name}{array_suffix(f.type)};")
+    return "\n".join([*lines, "};"])
+
+
+def global_text(symbol: Symbol, typed: TypedModule, generator: GLSL330) -> str | None:
+    """The GLSL declaration of a global the stage uses (textures have none)."""
+    name = generator.naming.symbol(symbol)
+    declaration = generator.declaration(symbol.type, name)
+    if isinstance(symbol.type, Texture):
+        return None
+    if symbol.kind is SymbolKind.GLOBAL or isinstance(symbol.type, Sampler):
+        return f"uniform {declaration};"
+    decl = typed.global_decls[symbol.name]
+    if decl.init is None or isinstance(decl.init, ast.SamplerStateBlock):
+        return f"{declaration};"
+    return f"{declaration} = {generator.initializer(symbol.type, decl.init)};"
+
+
+def helper_text(body: str) -> list[str]:
+    """Definitions of the fx_ helpers `body` calls, for every GLSL float type."""
+    return [make(t) for name, make in HELPERS.items() if f"{name}(" in body for t in _GEN_TYPES]
+
+
+def stage_text(version: str, sections: list[list[str]]) -> str:
+    lines = [f"#version {version}"]
+    for section in sections:
+        if section:
+            lines += ["", *section]
+    return "\n".join(lines) + "\n"
+
+
+def referenced(node: Any, typed: TypedModule) -> list[Symbol]:
+    return [s for n in ast.walk(node) if (s := typed.symbol_of(n)) is not None]
