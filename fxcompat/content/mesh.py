@@ -1,0 +1,421 @@
+"""Meshes: the `MeshData` record, the model importer, and the vertex channels an effect reads.
+
+`load_model` turns an OBJ, glTF/GLB, PLY (or any other format trimesh reads) into `MeshData` in
+XNA's conventions: clockwise-front triangles and D3D texture coordinates with (0, 0) at the
+top-left of the image. `build_vertex_channels` then builds exactly the channels named by an
+effect's vertex-shader input semantics (POSITION0, NORMAL0, TANGENT0, ...), generating normals
+and tangent frames only when a scene needs them, as XNA's ModelProcessor does. Every failure a
+user can cause (a missing file, a broken mesh, a channel the mesh cannot provide) is an `FxError`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
+from os import PathLike
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from fxcompat.content.tangents import (
+    TANGENT_MODES,
+    TangentFrames,
+    format_indices,
+    generate_normals,
+    tangent_frames,
+)
+from fxcompat.diagnostics import Code, DiagnosticSink, FxError
+
+F32 = NDArray[np.float32]
+I32 = NDArray[np.int32]
+
+__all__ = [
+    "SUPPORTED_SEMANTICS",
+    "MeshData",
+    "build_vertex_channels",
+    "generate_normals",
+    "load_model",
+    "normalize_semantic",
+]
+
+
+@dataclass(frozen=True, slots=True, eq=False, init=False)
+class MeshData:
+    # One triangle mesh in XNA conventions. positions (n, 3) float32; faces (m, 3) int32 vertex
+    # indices, clockwise-front; normals (n, 3) float32 or None when the file had none; uvs (n, 2)
+    # float32 D3D texture coordinates ((0, 0) top-left) or None; colors (n, 4) float32 RGBA in
+    # [0, 1] or None; name: what messages call the mesh (the file name for a loaded model).
+    positions: F32
+    faces: I32
+    normals: F32 | None
+    uvs: F32 | None
+    colors: F32 | None
+    name: str
+
+    def __init__(
+        self,
+        positions: ArrayLike,
+        faces: ArrayLike,
+        normals: ArrayLike | None = None,
+        uvs: ArrayLike | None = None,
+        colors: ArrayLike | None = None,
+        name: str = "mesh",
+    ) -> None:
+        """Copy every array to a C-contiguous, read-only array of the field's dtype and shape.
+
+        Raises:
+            ValueError: if a shape does not match or a face index is out of range.
+        """
+        frozen_positions = _frozen(positions, 3, "positions")
+        n = len(frozen_positions)
+        object.__setattr__(self, "positions", frozen_positions)
+        object.__setattr__(self, "faces", _frozen_faces(faces, n))
+        for field_name, value, width in (
+            ("normals", normals, 3),
+            ("uvs", uvs, 2),
+            ("colors", colors, 4),
+        ):
+            frozen = None if value is None else _frozen(value, width, field_name, n)
+            object.__setattr__(self, field_name, frozen)
+        object.__setattr__(self, "name", name)
+
+    @property
+    def vertex_count(self) -> int:
+        return len(self.positions)
+
+    @property
+    def face_count(self) -> int:
+        return len(self.faces)
+
+
+def _frozen(values: ArrayLike, width: int, name: str, count: int | None = None) -> F32:
+    """A read-only C-contiguous float32 copy of `values`, shape (k, width), k == count if given."""
+    array = np.array(values, dtype=np.float32, order="C", copy=True)
+    if array.ndim != 2 or array.shape[1] != width:
+        raise ValueError(f"MeshData.{name} must have shape (n, {width}), got {array.shape}")
+    if count is not None and len(array) != count:
+        raise ValueError(f"MeshData.{name} has {len(array)} rows for {count} positions")
+    array.setflags(write=False)
+    return array
+
+
+def _frozen_faces(values: ArrayLike, vertex_count: int) -> I32:
+    """A read-only int32 (m, 3) copy of `values`, every index in [0, vertex_count)."""
+    raw = np.asarray(values)
+    if raw.size == 0:
+        raw = np.zeros((0, 3), dtype=np.int32)
+    if raw.ndim != 2 or raw.shape[1] != 3 or not np.issubdtype(raw.dtype, np.integer):
+        raise ValueError(f"MeshData.faces must be (m, 3) integers, got {raw.shape} {raw.dtype}")
+    if raw.size and (raw.min() < 0 or raw.max() >= vertex_count):
+        raise ValueError(f"MeshData.faces index outside the {vertex_count} vertices")
+    faces = np.array(raw, dtype=np.int32, order="C", copy=True)
+    faces.setflags(write=False)
+    return faces
+
+
+# --- importer ----------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True, slots=True)
+class _Part:
+    # One mesh instance of a loaded scene, already in world space and XNA conventions.
+    positions: NDArray[np.float64]
+    faces: NDArray[np.int64]
+    normals: NDArray[np.float64] | None
+    uvs: NDArray[np.float64] | None
+    colors: NDArray[np.float64] | None
+
+
+def load_model(path: str | PathLike[str]) -> MeshData:
+    """Load a model file (OBJ, glTF/GLB, PLY, STL, OFF, ...) into one XNA-convention `MeshData`.
+
+    The file is read with `trimesh.load_scene(path, process=False, maintain_order=True)`, so
+    vertices are neither merged nor split nor reordered beyond what the format needs. Every mesh
+    instance of the scene is moved to its node transform and the instances are concatenated
+    here rather than by `trimesh.load(force="mesh")`, whose concatenation copies the meshes
+    without their caches and so forgets which normals came from the file.
+
+    - **Winding.** Files use the counter-clockwise-front convention; XNA content is
+      clockwise-front, so each face's winding is reversed (`faces[:, ::-1]`). (An instance whose
+      node transform mirrors it already has its winding flipped and is left as it is.)
+    - **UVs.** trimesh hands out UVs with the GL origin (v up; its glTF loader flips glTF's
+      top-left UVs to match OBJ's). D3D UVs have (0, 0) at the top-left, so v_d3d = 1 - v.
+    - **Normals** are kept only if the file provided them. trimesh computes normals lazily and
+      stores those a file provides in the mesh's cache, so a normal present in the cache before
+      anything asked for one came from the file (trimesh's own OBJ and PLY exporters use the same
+      test). If only some instances have normals, UVs or colours, normals and UVs are dropped for
+      the whole mesh and missing colours become white.
+    - **Colours** are per-vertex RGBA from the file, scaled to [0, 1].
+
+    Args:
+        path: the model file.
+
+    Returns:
+        The concatenated mesh, named after the file.
+
+    Raises:
+        FxError: (code E0100) if the file is missing or unreadable, has no triangles, or holds
+            NaN/Inf positions or UVs.
+    """
+    file = Path(path)
+    shown = str(path)
+    if not file.is_file():
+        raise FxError.at(Code.CONTENT, f"cannot load model {shown!r}: no such file")
+    parts = _load_parts(file, shown)
+    if not parts or sum(len(p.faces) for p in parts) == 0:
+        raise FxError.at(Code.CONTENT, f"cannot load model {shown!r}: it contains no triangles")
+    mesh = _concatenate(parts, file.name)
+    _require_finite(mesh.positions, "positions", shown)
+    if mesh.uvs is not None:
+        _require_finite(mesh.uvs, "texture coordinates", shown)
+    return mesh
+
+
+def _load_parts(file: Path, shown: str) -> list[_Part]:
+    """The scene's mesh instances as `_Part`s; any trimesh failure becomes one FxError line."""
+    import trimesh  # imported here: only model loading needs it, and it is slow to import
+
+    try:
+        scene = trimesh.load_scene(str(file), process=False, maintain_order=True)
+        parts = []
+        for node in scene.graph.nodes_geometry:
+            transform, geometry_name = scene.graph[node]
+            geometry = scene.geometry[geometry_name]
+            if isinstance(geometry, trimesh.Trimesh) and len(geometry.faces):
+                parts.append(_part_from_trimesh(geometry, np.asarray(transform, np.float64)))
+    except Exception as exc:  # trimesh raises anything from KeyError to struct.error
+        reason = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        raise FxError.at(Code.CONTENT, f"cannot load model {shown!r}: {reason}") from exc
+    return parts
+
+
+def _part_from_trimesh(geometry: Any, transform: NDArray[np.float64]) -> _Part:
+    """One trimesh mesh moved by its 4x4 node `transform`, in XNA winding and D3D UVs."""
+    # Checked first: asking for any derived property could make trimesh fill the cache.
+    has_normals = "vertex_normals" in geometry._cache
+    linear = transform[:3, :3]
+    positions = np.asarray(geometry.vertices, np.float64) @ linear.T + transform[:3, 3]
+    faces = np.asarray(geometry.faces, np.int64)
+    if np.linalg.det(linear) >= 0:
+        faces = faces[:, ::-1]  # counter-clockwise-front (file) to clockwise-front (XNA)
+    normals = None
+    if has_normals:
+        # Normals transform by the inverse transpose; they are renormalized on use.
+        normals = np.asarray(geometry.vertex_normals, np.float64) @ np.linalg.inv(linear)
+    return _Part(positions, faces, normals, _d3d_uvs(geometry), _vertex_colors(geometry))
+
+
+def _d3d_uvs(geometry: Any) -> NDArray[np.float64] | None:
+    """(n, 2) D3D UVs of a trimesh mesh (v flipped from the GL origin), or None."""
+    uv = getattr(geometry.visual, "uv", None)
+    if uv is None or len(uv) != len(geometry.vertices):
+        return None
+    d3d = np.array(uv, dtype=np.float64)[:, :2]
+    d3d[:, 1] = 1.0 - d3d[:, 1]
+    return d3d
+
+
+def _vertex_colors(geometry: Any) -> NDArray[np.float64] | None:
+    """(n, 4) RGBA colours in [0, 1] if the file gave per-vertex colours, else None."""
+    # ColorVisuals report kind "vertex" only for colours from the file; otherwise trimesh
+    # would hand out its default grey.
+    if getattr(geometry.visual, "kind", None) != "vertex":
+        return None
+    colors = np.asarray(geometry.visual.vertex_colors, dtype=np.float64)
+    if colors.shape != (len(geometry.vertices), 4):
+        return None
+    return colors / 255.0
+
+
+def _concatenate(parts: list[_Part], name: str) -> MeshData:
+    """One `MeshData` from the parts, offsetting each part's face indices."""
+    offsets = np.cumsum([0] + [len(p.positions) for p in parts])
+    faces = np.concatenate([p.faces + o for p, o in zip(parts, offsets[:-1], strict=True)])
+
+    def joined(get: Callable[[_Part], NDArray[np.float64] | None]) -> NDArray[np.float64] | None:
+        values = [get(p) for p in parts]
+        if any(v is None for v in values):
+            return None
+        return np.concatenate([v for v in values if v is not None])
+
+    colors = None
+    if any(p.colors is not None for p in parts):
+        white = [np.ones((len(p.positions), 4)) if p.colors is None else p.colors for p in parts]
+        colors = np.concatenate(white)
+    return MeshData(
+        positions=np.concatenate([p.positions for p in parts]).astype(np.float32),
+        faces=faces.astype(np.int32),
+        normals=_as_f32(joined(lambda p: p.normals)),
+        uvs=_as_f32(joined(lambda p: p.uvs)),
+        colors=_as_f32(colors),
+        name=name,
+    )
+
+
+def _as_f32(values: NDArray[np.float64] | None) -> F32 | None:
+    return None if values is None else values.astype(np.float32)
+
+
+def _require_finite(values: F32, what: str, shown: str) -> None:
+    """FxError naming the model and the first vertices whose `values` are NaN or Inf."""
+    bad = np.flatnonzero(~np.isfinite(values).all(axis=1))
+    if bad.size:
+        raise FxError.at(
+            Code.CONTENT,
+            f"model {shown!r} has NaN or Inf {what} at vertices {format_indices(bad)}",
+        )
+
+
+# --- vertex channels ---------------------------------------------------------------------------
+
+# Only index 0 exists: MeshData holds one UV set and one colour set, as the lecture's models do.
+SUPPORTED_SEMANTICS = ("POSITION0", "NORMAL0", "TANGENT0", "BINORMAL0", "TEXCOORD0", "COLOR0")
+
+
+def normalize_semantic(semantic: str) -> str:
+    """Upper-case `semantic` and give it the index 0 if it has none ('Normal' -> 'NORMAL0')."""
+    name = semantic.strip().upper()
+    return name if name[-1:].isdigit() else f"{name}0"
+
+
+class _ChannelBuilder:
+    """Builds channels of one mesh on demand, sharing generated normals and tangent frames."""
+
+    def __init__(self, mesh: MeshData, tangent_mode: str, sink: DiagnosticSink | None) -> None:
+        self.mesh = mesh
+        self.tangent_mode = tangent_mode
+        self.sink = sink
+        self._normals: F32 | None = None
+        self._frames: TangentFrames | None = None
+
+    def build(self, semantic: str) -> F32:
+        builders: dict[str, Callable[[], F32]] = {
+            "POSITION0": lambda: self.mesh.positions,
+            "NORMAL0": self.normals,
+            "TANGENT0": lambda: self.frames(semantic).tangents,
+            "BINORMAL0": lambda: self.frames(semantic).binormals,
+            "TEXCOORD0": lambda: self.uvs(semantic),
+            "COLOR0": self.colors,
+        }
+        builder = builders.get(semantic)
+        if builder is None:
+            raise FxError.at(Code.CONTENT, self._unsupported(semantic))
+        # A fresh writable copy: callers may transform channels, and MeshData arrays are read-only.
+        return np.array(builder(), dtype=np.float32, order="C", copy=True)
+
+    def _unsupported(self, semantic: str) -> str:
+        if semantic.startswith(("TEXCOORD", "COLOR")):
+            return (
+                f"mesh {self.mesh.name!r} cannot provide vertex input {semantic!r}: it has only "
+                f"one {'texture coordinate' if semantic[0] == 'T' else 'colour'} set (index 0)"
+            )
+        supported = ", ".join(SUPPORTED_SEMANTICS)
+        return f"vertex input semantic {semantic!r} is not supported; supported: {supported}"
+
+    def normals(self) -> F32:
+        if self._normals is None:
+            given = self.mesh.normals
+            if given is None:
+                given = generate_normals(self.mesh.positions, self.mesh.faces)
+            self._normals = given
+        return self._normals
+
+    def uvs(self, semantic: str) -> F32:
+        if self.mesh.uvs is None:
+            raise FxError.at(
+                Code.CONTENT,
+                f"mesh {self.mesh.name!r} cannot provide vertex input {semantic!r}: "
+                "it has no texture coordinates",
+            )
+        return self.mesh.uvs
+
+    def colors(self) -> F32:
+        if self.mesh.colors is not None:
+            return self.mesh.colors
+        return np.ones((self.mesh.vertex_count, 4), dtype=np.float32)  # XNA's default: white
+
+    def frames(self, semantic: str) -> TangentFrames:
+        if self._frames is None:
+            if self.mesh.uvs is None:
+                raise FxError.at(
+                    Code.CONTENT,
+                    f"mesh {self.mesh.name!r} cannot provide vertex input {semantic!r}: "
+                    "tangent frames need texture coordinates (TEXCOORD0) and it has none",
+                )
+            try:
+                self._frames = tangent_frames(
+                    self.mesh.positions,
+                    self.normals(),
+                    self.mesh.uvs,
+                    self.mesh.faces,
+                    mode=self.tangent_mode,
+                )
+            except ValueError as exc:
+                raise FxError.at(Code.CONTENT, f"mesh {self.mesh.name!r}: {exc}") from exc
+            self._report(self._frames)
+        return self._frames
+
+    def _report(self, frames: TangentFrames) -> None:
+        """Warn about vertices whose frames are fallbacks or sit on shared mirror seams."""
+        if self.sink is None:
+            return
+        name = self.mesh.name
+        fallback = int(frames.fallback.sum())
+        cancelled = int(frames.cancelled.sum())
+        if fallback:
+            self.sink.warn(
+                Code.CONTENT,
+                f"mesh {name!r}: {fallback} vertices have no usable UV gradient and got the "
+                "fallback tangent frame",
+            )
+        if cancelled:
+            self.sink.warn(
+                Code.CONTENT,
+                f"mesh {name!r}: {cancelled} vertices are shared by mirrored UV regions, so "
+                "their tangents cancel; split them in the model for correct normal mapping",
+            )
+
+
+def build_vertex_channels(
+    mesh: MeshData,
+    semantics: Iterable[str],
+    *,
+    tangent_mode: str = "xna",
+    sink: DiagnosticSink | None = None,
+) -> dict[str, F32]:
+    """The vertex channels an effect's vertex-shader inputs read, and no others.
+
+    POSITION0 (n, 3) from the mesh; NORMAL0 (n, 3) from the file or generated
+    (`generate_normals`); TANGENT0 / BINORMAL0 (n, 3) from `tangent_frames` against those
+    normals, which needs TEXCOORD0; TEXCOORD0 (n, 2) D3D UVs; COLOR0 (n, 4) from the file or
+    white. Semantics are case-insensitive and an index-less name means index 0 ('Normal' is
+    NORMAL0); the returned keys are the normalized names.
+
+    Args:
+        mesh: the mesh.
+        semantics: vertex-input semantic names, e.g. ("POSITION0", "TEXCOORD0", "TANGENT0").
+        tangent_mode: "xna" (the only mode implemented now).
+        sink: if given, receives warnings about fallback tangent frames and shared mirror seams.
+
+    Returns:
+        Semantic name -> float32 C-contiguous array with one row per vertex.
+
+    Raises:
+        FxError: (E0100) naming the semantic when the mesh lacks what a channel needs or the
+            semantic is not supported; (E0300) for a tangent mode that does not exist yet.
+    """
+    if tangent_mode not in TANGENT_MODES:
+        raise FxError.at(
+            Code.OPTION,
+            f"tangent mode {tangent_mode!r} is not implemented yet; available: "
+            + ", ".join(repr(m) for m in TANGENT_MODES),
+        )
+    builder = _ChannelBuilder(mesh, tangent_mode, sink)
+    channels: dict[str, F32] = {}
+    for semantic in semantics:
+        name = normalize_semantic(semantic)
+        if name not in channels:
+            channels[name] = builder.build(name)
+    return channels

@@ -1,0 +1,371 @@
+"""Per-vertex surface frames: generated normals and XNA-compatible tangent frames.
+
+This module owns the geometry of the vertex frame. `generate_normals` is the CalculateNormals
+step of the XNA/MonoGame content pipeline and `tangent_frames` is its CalculateTangentFrames step
+(the ModelProcessor's "Generate Tangent Frames = True"): Lengyel's per-triangle dP/du and dP/dv,
+summed at the triangle's three vertices without weights, Gram-Schmidt against the normal, the
+handedness taken from the raw sums, binormal = w * (N x T), one frame per input vertex (nothing is
+split or welded). Where the original produces NaN or an arbitrary direction (a zero or parallel
+sum, a zero normal, an unreferenced vertex) this module gives a defined fallback frame and says
+which vertices got it.
+
+Conventions (XNA, see also `mesh.py`): triangles are clockwise-front, so a face's outward normal
+is (p2 - p0) x (p1 - p0); UVs are D3D UVs with (0, 0) at the top-left of the image, so the tangent
+points along +u (right in the image) and the binormal along +v (down the image), which is the
+direction DirectX-style (green-down) normal maps store in their green channel.
+
+Everything is vectorized over triangles and vertices (`np.bincount` for the sums) and computed in
+float64; results are returned as float32 like the vertex buffers they end up in.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from fxcompat.content.tol import tol
+
+F64 = NDArray[np.float64]
+F32 = NDArray[np.float32]
+Bool = NDArray[np.bool_]
+Index = NDArray[np.int64]
+
+# The normal given to a vertex that no usable face touches (unreferenced, or only zero-area or
+# cancelling faces). MonoGame leaves such normals at zero, which later normalizes to NaN; +Z is
+# arbitrary but fixed, so output stays deterministic and finite.
+FALLBACK_NORMAL = (0.0, 0.0, 1.0)
+
+# How many offending vertex indices an error message lists before "... and N more".
+_MAX_LISTED = 10
+
+TANGENT_MODES = ("xna",)
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class TangentFrames:
+    # One frame per input vertex, all float32 except the masks:
+    # tangents (n, 3) unit, along +u; binormals (n, 3) unit, = handedness * (normals x tangents);
+    # handedness (n,) in {-1, +1}; normals (n, 3) the unit normals the frames were built against
+    # (the input normals, renormalized, with zero or non-finite ones replaced by face normals);
+    # fallback (n,) bool, True where the frame is the fallback N x X (or N x Y) with w = +1
+    # because the tangent sum was empty, cancelled or parallel to the normal;
+    # cancelled (n,) bool, True where contributions of opposite UV handedness meet at one vertex
+    # (a mirror seam shared by both halves) or non-zero contributions summed to nothing: XNA
+    # keeps such vertices, and the caller should split them for correct normal mapping.
+    tangents: F32
+    binormals: F32
+    handedness: F32
+    normals: F32
+    fallback: Bool
+    cancelled: Bool
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class _Sums:
+    # Per-vertex accumulations over the triangles that touch a vertex (float64 unless noted):
+    # tangent/binormal (n, 3) sums of dP/du and dP/dv; magnitude (n,) sum of |dP/du|; mixed (n,)
+    # bool, True where contributions of both handednesses meet.
+    tangent: F64
+    binormal: F64
+    magnitude: F64
+    mixed: Bool
+
+
+def generate_normals(positions: ArrayLike, faces: ArrayLike) -> F32:
+    """Vertex normals of a clockwise-front triangle mesh, as XNA's CalculateNormals makes them.
+
+    Each face contributes (p2 - p0) x (p1 - p0), whose length is twice the face's area, to its
+    three vertices, so the sum is area-weighted (MonoGame averages unit face normals instead;
+    area weighting keeps slivers from tipping the result). A vertex with no usable face, or whose
+    face normals cancel, gets `FALLBACK_NORMAL` (+Z) instead of MonoGame's zero vector.
+
+    Args:
+        positions: (n, 3) float, finite.
+        faces: (m, 3) integer vertex indices, clockwise-front.
+
+    Returns:
+        (n, 3) float32 unit normals.
+
+    Raises:
+        ValueError: on wrong shapes, out-of-range indices or non-finite positions.
+
+    >>> generate_normals([[0, 0, 0], [0, 1, 0], [1, 0, 0]], [[0, 1, 2]])[0].tolist()
+    [0.0, 0.0, 1.0]
+    """
+    pos = _as_points(positions, "positions", 3)
+    tri = _as_faces(faces, len(pos))
+    _check_finite(pos, "positions")
+    normals, _ = _area_weighted_normals(pos, tri)
+    return normals.astype(np.float32)
+
+
+def tangent_frames(
+    positions: ArrayLike,
+    normals: ArrayLike,
+    uvs: ArrayLike,
+    faces: ArrayLike,
+    mode: str = "xna",
+) -> TangentFrames:
+    """Tangent frames, one per vertex, as XNA's "Generate Tangent Frames" computes them.
+
+    For each triangle with UV determinant det = s1*t2 - s2*t1 != 0 (XNA skips only det exactly 0),
+    dP/du = (t2*Q1 - t1*Q2) / det and dP/dv = (s1*Q2 - s2*Q1) / det are added, unnormalized, to
+    all three vertices. Per vertex: T = normalize(sum_T - N (N . sum_T)); w = sign((N x sum_T) .
+    sum_B), 0 counting as +1; B = w * (N x T). The fallback frame T = normalize(N x X), or N x Y
+    when N is along X, with B = N x T and w = +1, replaces the frame where sum_T is empty or
+    cancelled (|sum_T| <= tol.tangent_sum_rel * sum |dP/du|, a relative test so that mesh scale
+    does not matter) and where sum_T is parallel to N after Gram-Schmidt (where XNA gives NaN).
+
+    Input normals are renormalized; a zero or non-finite normal is replaced by the vertex's
+    area-weighted face normal (see `generate_normals`).
+
+    Args:
+        positions: (n, 3) float vertex positions, finite.
+        normals: (n, 3) float vertex normals (need not be unit).
+        uvs: (n, 2) float D3D texture coordinates (TEXCOORD0), finite.
+        faces: (m, 3) integer vertex indices, clockwise-front (the result does not depend on the
+            winding or on the order of faces and corners).
+        mode: "xna" (MonoGame/XNA CalculateTangentFrames). Other modes are not implemented yet.
+
+    Returns:
+        The `TangentFrames` of the n vertices.
+
+    Raises:
+        ValueError: for an unknown mode, wrong shapes, out-of-range indices, or NaN/Inf in
+            positions or UVs (the message lists the vertex indices).
+    """
+    if mode not in TANGENT_MODES:
+        raise ValueError(f"tangent mode {mode!r} is not implemented yet; available: 'xna'")
+    pos = _as_points(positions, "positions", 3)
+    n = len(pos)
+    nrm_in = _as_points(normals, "normals", 3, n)
+    uv = _as_points(uvs, "uvs", 2, n)
+    tri = _as_faces(faces, n)
+    _check_finite(pos, "positions")
+    _check_finite(uv, "uvs")
+    nrm = _usable_normals(nrm_in, pos, tri)
+    return _frames_from_sums(nrm, _xna_sums(pos, uv, tri, nrm))
+
+
+# --- input checks -----------------------------------------------------------------------------
+
+
+def _as_points(values: ArrayLike, name: str, width: int, count: int | None = None) -> F64:
+    """`values` as a float64 (k, width) array, checking the shape (and k == count if given)."""
+    array = np.asarray(values, dtype=np.float64)
+    if array.ndim != 2 or array.shape[1] != width:
+        raise ValueError(f"{name} must have shape (n, {width}), got {array.shape}")
+    if count is not None and len(array) != count:
+        raise ValueError(f"{name} has {len(array)} rows but there are {count} positions")
+    return array
+
+
+def _as_faces(faces: ArrayLike, vertex_count: int) -> Index:
+    """`faces` as an int64 (m, 3) array of indices in [0, vertex_count)."""
+    array = np.asarray(faces)
+    if array.size == 0:
+        return np.zeros((0, 3), dtype=np.int64)
+    if array.ndim != 2 or array.shape[1] != 3:
+        raise ValueError(f"faces must have shape (m, 3), got {array.shape}")
+    if not np.issubdtype(array.dtype, np.integer):
+        raise ValueError(f"faces must hold integer indices, got dtype {array.dtype}")
+    tri = array.astype(np.int64)
+    bad = np.flatnonzero(((tri < 0) | (tri >= vertex_count)).any(axis=1))
+    if bad.size:
+        raise ValueError(
+            f"faces {format_indices(bad)} index outside the {vertex_count} vertices of the mesh"
+        )
+    return tri
+
+
+def _check_finite(values: F64, name: str) -> None:
+    """Raise ValueError naming the vertices whose row of `values` holds NaN or Inf."""
+    bad = np.flatnonzero(~np.isfinite(values).all(axis=1))
+    if bad.size:
+        raise ValueError(f"{name} contain NaN or Inf at vertices {format_indices(bad)}")
+
+
+def format_indices(indices: NDArray[np.integer[Any]]) -> str:
+    """'3, 7, 9' or '0, 1, ..., 9 and 12 more': offending indices for an error message."""
+    shown = ", ".join(str(int(i)) for i in indices[:_MAX_LISTED])
+    extra = len(indices) - _MAX_LISTED
+    return f"{shown} and {extra} more" if extra > 0 else shown
+
+
+# --- vector helpers ----------------------------------------------------------------------------
+
+
+def _unit(vectors: F64) -> tuple[F64, F64]:
+    """Row-wise unit vectors and lengths of finite (k, 3) float64 `vectors`.
+
+    Each row is divided by its largest absolute component before squaring, so lengths from
+    1e-300 to 1e300 neither underflow nor overflow. Zero rows give a zero vector and length 0.
+    """
+    # Column arithmetic: reductions along a length-3 axis are several times slower in numpy.
+    x, y, z = vectors[:, 0], vectors[:, 1], vectors[:, 2]
+    scale = np.maximum(np.maximum(np.abs(x), np.abs(y)), np.abs(z))
+    safe_scale = np.where(scale > 0, scale, 1.0)
+    x, y, z = x / safe_scale, y / safe_scale, z / safe_scale
+    norm = np.sqrt(x * x + y * y + z * z)
+    safe_norm = np.where(norm > 0, norm, 1.0)  # a zero row stays zero: 0 / 1
+    unit = np.stack([x / safe_norm, y / safe_norm, z / safe_norm], axis=1)
+    length: F64 = norm * scale
+    return unit, length
+
+
+def _cross(a: F64, b: F64) -> F64:
+    """Row-wise cross product of two (k, 3) float64 arrays (written out: faster than np.cross)."""
+    ax, ay, az = a[:, 0], a[:, 1], a[:, 2]
+    bx, by, bz = b[:, 0], b[:, 1], b[:, 2]
+    return np.stack([ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx], axis=1)
+
+
+def _dot(a: F64, b: F64) -> F64:
+    """Row-wise dot product of two (k, 3) float64 arrays, shape (k,)."""
+    result: F64 = np.einsum("ij,ij->i", a, b)
+    return result
+
+
+def _scatter(count: int, tri: Index, per_face: F64) -> F64:
+    """Sum per-face values, (m,) or (m, k) float64, into each face's three vertices: (count, ...).
+
+    np.bincount adds every repeated index (a vertex appears in many faces), unlike fancy-index
+    `+=`, and is several times faster than np.add.at; its summation order is fixed, so results
+    are deterministic.
+    """
+    corners = tri.ravel()
+    values = np.repeat(per_face, 3, axis=0)
+    if values.ndim == 1:
+        return _per_vertex(corners, values, count)
+    return np.stack([_per_vertex(corners, values[:, k], count) for k in range(3)], axis=1)
+
+
+def _per_vertex(corners: Index, weights: NDArray[Any], count: int) -> F64:
+    """(count,) float64 sums of `weights` (one per corner) by the corner's vertex index."""
+    return np.asarray(np.bincount(corners, weights=weights, minlength=count), dtype=np.float64)
+
+
+# --- normals -----------------------------------------------------------------------------------
+
+
+def _area_weighted_normals(pos: F64, tri: Index) -> tuple[F64, Bool]:
+    """(n, 3) unit area-weighted vertex normals and the (n,) mask of vertices that had them."""
+    p0, p1, p2 = pos[tri[:, 0]], pos[tri[:, 1]], pos[tri[:, 2]]
+    # Clockwise-front: (p2 - p0) x (p1 - p0) points out of the front face (MonoGame's formula).
+    face = _cross(p2 - p0, p1 - p0)
+    _, face_length = _unit(face)
+    sums = _scatter(len(pos), tri, face)
+    magnitude = _scatter(len(pos), tri, face_length)
+    unit, length = _unit(sums)
+    # Relative: faces whose normals cancel (a sheet and its back) leave only rounding behind.
+    usable: Bool = length > tol.normal_sum_rel * magnitude
+    normals: F64 = np.where(usable[:, None], unit, np.asarray(FALLBACK_NORMAL))
+    return normals, usable
+
+
+def _usable_normals(normals: F64, pos: F64, tri: Index) -> F64:
+    """Unit normals: `normals` renormalized, zero or NaN/Inf rows replaced by face normals."""
+    finite = np.asarray(np.isfinite(normals).all(axis=1), dtype=np.bool_)
+    unit, length = _unit(np.where(finite[:, None], normals, 0.0))
+    bad = ~finite | (length < tol.normal_min_length)
+    if not bad.any():
+        return unit
+    # Only computed when some normal is broken: most meshes never pay for it.
+    face_normals, _ = _area_weighted_normals(pos, tri)
+    replaced: F64 = np.where(bad[:, None], face_normals, unit)
+    return replaced
+
+
+# --- XNA tangent frames ------------------------------------------------------------------------
+
+
+def _triangle_gradients(pos: F64, uv: F64, tri: Index) -> tuple[F64, F64, Bool]:
+    """Per-triangle dP/du, dP/dv (m, 3) float64 and the (m,) mask of triangles that count.
+
+    A triangle counts when its UV determinant is not exactly zero (XNA's test against
+    float.Epsilon = 1.4e-45 skips only exact zeros; float64 differences of float32 inputs are
+    exact, so `det != 0` is the same test) and its gradients are finite (a determinant so small
+    that 1/det overflows would otherwise spread Inf to the whole vertex).
+    """
+    q1 = pos[tri[:, 1]] - pos[tri[:, 0]]
+    q2 = pos[tri[:, 2]] - pos[tri[:, 0]]
+    d1 = uv[tri[:, 1]] - uv[tri[:, 0]]
+    d2 = uv[tri[:, 2]] - uv[tri[:, 0]]
+    s1, t1, s2, t2 = d1[:, :1], d1[:, 1:], d2[:, :1], d2[:, 1:]
+    det = s1 * t2 - s2 * t1
+    with np.errstate(over="ignore", invalid="ignore"):
+        inverse = np.divide(1.0, det, out=np.zeros_like(det), where=det != 0)
+        du = (t2 * q1 - t1 * q2) * inverse
+        dv = (s1 * q2 - s2 * q1) * inverse
+    used = (det[:, 0] != 0) & np.isfinite(du).all(axis=1) & np.isfinite(dv).all(axis=1)
+    du = np.where(used[:, None], du, 0.0)
+    dv = np.where(used[:, None], dv, 0.0)
+    return du, dv, used
+
+
+def _mixed_handedness(nrm: F64, tri: Index, du: F64, dv: F64, used: Bool) -> Bool:
+    """(n,) mask of vertices where triangles of both UV handednesses meet.
+
+    A corner's handedness is sign((N x dP/du) . dP/dv) = sign(N . (dP/du x dP/dv)) with the
+    vertex's own normal, which does not depend on the triangle's winding (reversing it negates
+    det and both numerators).
+    """
+    unit_du, _ = _unit(du)
+    unit_dv, _ = _unit(dv)
+    orientation = _cross(unit_du, unit_dv)  # one per triangle, dotted with each corner's normal
+    side = np.einsum("ij,ij->i", nrm[tri.ravel()], np.repeat(orientation, 3, axis=0))
+    side = np.where(np.repeat(used, 3), side, 0.0)
+    positive = _per_vertex(tri.ravel(), side > 0, len(nrm))
+    negative = _per_vertex(tri.ravel(), side < 0, len(nrm))
+    mixed: Bool = (positive > 0) & (negative > 0)
+    return mixed
+
+
+def _xna_sums(pos: F64, uv: F64, tri: Index, nrm: F64) -> _Sums:
+    """Lengyel's unweighted per-vertex sums of dP/du and dP/dv, as XNA accumulates them."""
+    du, dv, used = _triangle_gradients(pos, uv, tri)
+    _, du_length = _unit(du)
+    n = len(pos)
+    return _Sums(
+        tangent=_scatter(n, tri, du),
+        binormal=_scatter(n, tri, dv),
+        magnitude=_scatter(n, tri, du_length),
+        mixed=_mixed_handedness(nrm, tri, du, dv, used),
+    )
+
+
+def _fallback_tangents(nrm: F64) -> F64:
+    """XNA's fallback tangent: normalize(N x X), or normalize(N x Y) where N is along X."""
+    zeros = np.zeros(len(nrm))
+    along_x, length_x = _unit(np.stack([zeros, nrm[:, 2], -nrm[:, 1]], axis=1))  # N x (1,0,0)
+    along_y, _ = _unit(np.stack([-nrm[:, 2], zeros, nrm[:, 0]], axis=1))  # N x (0,1,0)
+    chosen: F64 = np.where((length_x > tol.fallback_axis_min)[:, None], along_x, along_y)
+    return chosen
+
+
+def _frames_from_sums(nrm: F64, sums: _Sums) -> TangentFrames:
+    """Gram-Schmidt, handedness and fallback for every vertex, from the per-vertex sums."""
+    sum_t, length_t = _unit(sums.tangent)
+    sum_b, _ = _unit(sums.binormal)
+    # `not >` rather than `<=`, so a NaN length (an overflowed sum) also counts as degenerate.
+    degenerate = ~(length_t > tol.tangent_sum_rel * sums.magnitude)
+    projected, length_p = _unit(sum_t - nrm * _dot(nrm, sum_t)[:, None])
+    # sum_t is unit here, so length_p is the sine of the angle between the sum and N.
+    fallback = degenerate | ~(length_p > tol.tangent_parallel_rel)
+    tangents = np.where(fallback[:, None], _fallback_tangents(nrm), projected)
+    # The handedness uses the raw sums, as XNA does (scaling them to unit keeps the sign).
+    side = _dot(_cross(nrm, sum_t), sum_b)
+    handedness = np.where(fallback | (side >= 0), 1.0, -1.0)
+    binormals = handedness[:, None] * _cross(nrm, tangents)
+    cancelled = sums.mixed | (degenerate & (sums.magnitude > 0))
+    return TangentFrames(
+        tangents=tangents.astype(np.float32),
+        binormals=binormals.astype(np.float32),
+        handedness=handedness.astype(np.float32),
+        normals=nrm.astype(np.float32),
+        fallback=fallback,
+        cancelled=cancelled,
+    )

@@ -1,0 +1,243 @@
+"""Textures: the `TextureData` record, the image importer, mipmaps and height-to-normal maps.
+
+This module owns the pixel side of the content pipeline, in D3D orientation: row 0 of every
+level is the top row of the image, which is where D3D texture coordinate v = 0 lies, so a
+texture is uploaded top row first and sampled with D3D UVs unchanged. It implements the
+lecture's texture-processor settings that need pixels (Generate Mipmap) and the lecture's
+normal map from a height map ("b_u, b_v from neighbour differences").
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from os import PathLike
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from fxcompat.diagnostics import Code, FxError
+
+U8 = NDArray[np.uint8]
+F64 = NDArray[np.float64]
+
+GREEN_CONVENTIONS = ("directx", "opengl")
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class TextureData:
+    # levels: the mip chain, each (h, w, 4) uint8 RGBA with row 0 the top row of the image;
+    # level 0 is full size and each next level half the size (rounded down, at least 1).
+    # name: what messages call the texture (the file name for a loaded one).
+    levels: tuple[U8, ...]
+    name: str = field(default="texture")
+
+    def __post_init__(self) -> None:
+        if not self.levels:
+            raise ValueError("TextureData needs at least one level")
+        for level in self.levels:
+            if level.dtype != np.uint8 or level.ndim != 3 or level.shape[2] != 4:
+                raise ValueError(f"texture levels must be (h, w, 4) uint8, got {level.shape}")
+
+    @property
+    def width(self) -> int:
+        return int(self.levels[0].shape[1])
+
+    @property
+    def height(self) -> int:
+        return int(self.levels[0].shape[0])
+
+
+def load_texture(path: str | PathLike[str], *, generate_mipmaps: bool = True) -> TextureData:
+    """Load an image file (PNG, JPEG, BMP, or anything else Pillow reads) as RGBA.
+
+    Greyscale, palette and RGB images are converted to RGBA (opaque where the file has no
+    alpha); 16-bit greyscale is scaled to 8 bits rather than clipped.
+
+    Args:
+        path: the image file.
+        generate_mipmaps: build the full mip chain down to 1x1 (XNA's "Generate Mipmap").
+
+    Returns:
+        The texture, named after the file, with one level or the full chain.
+
+    Raises:
+        FxError: (code E0101) if the file is missing or is not a readable image.
+    """
+    file = Path(path)
+    shown = str(path)
+    if not file.is_file():
+        raise FxError.at(Code.TEXTURE, f"cannot load texture {shown!r}: no such file")
+    rgba = _read_rgba(file, shown)
+    levels = _mip_chain(rgba) if generate_mipmaps else (rgba,)
+    return TextureData(levels=levels, name=file.name)
+
+
+def _read_rgba(file: Path, shown: str) -> U8:
+    """(h, w, 4) uint8 RGBA pixels of an image file, top row first; FxError if unreadable."""
+    from PIL import Image  # imported here: only texture loading needs Pillow
+
+    try:
+        with Image.open(file) as opened:
+            opened.load()
+            image: Image.Image = opened
+            if image.mode in ("I;16", "I;16B", "I;16L", "I"):
+                # Pillow's I -> L conversion clips at 255; scale the 16-bit range instead.
+                wide = np.asarray(image, dtype=np.float64) / 257.0
+                image = Image.fromarray(np.clip(np.rint(wide), 0, 255).astype(np.uint8), "L")
+            rgba = np.array(image.convert("RGBA"), dtype=np.uint8)
+    except (OSError, ValueError, SyntaxError) as exc:  # Pillow's errors for broken images
+        reason = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        raise FxError.at(Code.TEXTURE, f"cannot load texture {shown!r}: {reason}") from exc
+    if rgba.size == 0:
+        raise FxError.at(Code.TEXTURE, f"cannot load texture {shown!r}: the image is empty")
+    return rgba
+
+
+# --- mipmaps -----------------------------------------------------------------------------------
+
+
+def generate_mipmaps(rgba: ArrayLike) -> tuple[U8, ...]:
+    """The mip chain of an RGBA image, level 0 first, down to 1x1.
+
+    Each level is (max(1, h // 2), max(1, w // 2)) of the one before, as in D3D. A pixel of the
+    smaller level is the area average (a box filter in float64) of the part of the larger level
+    it covers, so odd sizes are filtered exactly: going from 5 to 2 columns, each new pixel
+    averages 2.5 old ones. Channels are filtered independently on their stored values (no
+    premultiplication or sRGB decoding, as XNA's content pipeline does) and rounded to nearest.
+
+    Args:
+        rgba: (h, w, 4) uint8 image, row 0 the top row.
+
+    Returns:
+        Tuple of (h_k, w_k, 4) uint8 levels; level 0 is a copy of `rgba`.
+
+    >>> [level.shape[:2] for level in generate_mipmaps(np.zeros((3, 5, 4), np.uint8))]
+    [(3, 5), (1, 2), (1, 1)]
+    """
+    image = np.asarray(rgba)
+    if image.dtype != np.uint8 or image.ndim != 3 or image.shape[2] != 4:
+        raise ValueError(f"rgba must be an (h, w, 4) uint8 array, got {image.shape} {image.dtype}")
+    if image.shape[0] == 0 or image.shape[1] == 0:
+        raise ValueError("rgba must not be empty")
+    return _mip_chain(image)
+
+
+def _mip_chain(rgba: U8) -> tuple[U8, ...]:
+    """Level 0 (a copy) and every smaller level, each box-filtered from the level above it."""
+    levels = [np.array(rgba, dtype=np.uint8, copy=True)]
+    current = rgba.astype(np.float64)
+    while current.shape[0] > 1 or current.shape[1] > 1:
+        # Filtering the float level keeps rounding from accumulating down the chain.
+        current = _halve_axis(_halve_axis(current, 0), 1)
+        levels.append(np.clip(np.rint(current), 0, 255).astype(np.uint8))
+    return tuple(levels)
+
+
+def _halve_axis(image: F64, axis: int) -> F64:
+    """Box-filter `image` along `axis` to max(1, size // 2) samples (see `_box_taps`)."""
+    index, weight = _box_taps(image.shape[axis])
+    shape = [1] * image.ndim
+    shape[axis] = len(index)
+    # Three taps, each one vectorized gather along the axis.
+    first, second, third = (
+        np.take(image, index[:, tap], axis=axis) * weight[:, tap].reshape(shape) for tap in range(3)
+    )
+    result: F64 = first + second + third
+    return result
+
+
+def _box_taps(size: int) -> tuple[NDArray[np.int64], F64]:
+    """Source indices and weights, both (max(1, size // 2), 3), of the box filter on one axis.
+
+    New pixel k covers [k * f, (k + 1) * f) in source pixels, f = size / new_size (2 for even
+    sizes, 2 + 1/new_size for odd ones, 1 for size 1), so it touches at most three source
+    pixels from floor(k * f) on; each weighs the length of its overlap with the interval,
+    divided by f. Taps past the edge have zero overlap and are clamped to a valid index.
+    """
+    new_size = max(1, size // 2)
+    scale = size / new_size
+    start = np.arange(new_size)[:, None] * scale
+    first = np.floor(start).astype(np.int64) + np.arange(3)[None, :]
+    overlap = np.minimum(first + 1, start + scale) - np.maximum(first, start)
+    weight: F64 = np.clip(overlap, 0.0, None) / scale
+    return np.minimum(first, size - 1), weight
+
+
+# --- normal maps -------------------------------------------------------------------------------
+
+
+def height_to_normal_map(
+    height: ArrayLike,
+    strength: float = 1.0,
+    green: str = "directx",
+    wrap: bool = True,
+) -> F64:
+    """Tangent-space normals of a height map, from central differences of neighbour texels.
+
+    With h_u = (h[y, x+1] - h[y, x-1]) / 2 and h_v = (h[y+1, x] - h[y-1, x]) / 2 (heights per
+    texel; x grows along +u to the right, y along +v down the image, as D3D UVs do), the surface
+    z = strength * h(u, v) has the unit normal normalize(-s h_u, -s h_v, 1) in the frame
+    (T = +u, B = +v, N). That is the **DirectX** convention: the stored y component lies along
+    +v, down the image, which is the direction XNA's binormal (dP/dv) points, so a shader can
+    use n = x T + y B + z N with XNA's tangent frames unchanged. The **OpenGL** convention
+    stores y along -v (up the image), so its y is the negative.
+
+    Args:
+        height: (h, w) float heights, nominally in [0, 1], row 0 the top row.
+        strength: scale of the heights relative to a texel's width (bumpiness).
+        green: "directx" (y down the image) or "opengl" (y up the image).
+        wrap: neighbours wrap around the edges (a tiling texture); otherwise the edges use
+            one-sided differences.
+
+    Returns:
+        (h, w, 3) float64 unit normals with components in [-1, 1] (z > 0).
+
+    Raises:
+        ValueError: for an unknown green convention, a non-2-D or non-finite height map.
+    """
+    h = np.asarray(height, dtype=np.float64)
+    if green not in GREEN_CONVENTIONS:
+        raise ValueError(f"green must be 'directx' or 'opengl', got {green!r}")
+    if h.ndim != 2 or h.size == 0 or not np.isfinite(h).all():
+        raise ValueError(f"height must be a finite, non-empty (h, w) array, got shape {h.shape}")
+    dh_dv, dh_du = _neighbour_differences(h, wrap)
+    sign_y = -1.0 if green == "directx" else 1.0
+    normals = np.stack([-strength * dh_du, sign_y * strength * dh_dv, np.ones_like(h)], axis=-1)
+    result: F64 = normals / np.linalg.norm(normals, axis=-1, keepdims=True)
+    return result
+
+
+def _neighbour_differences(h: F64, wrap: bool) -> tuple[F64, F64]:
+    """Central differences (d/dy down the rows, d/dx along the columns), heights per texel."""
+    if wrap:
+        dy = (np.roll(h, -1, axis=0) - np.roll(h, 1, axis=0)) / 2.0
+        dx = (np.roll(h, -1, axis=1) - np.roll(h, 1, axis=1)) / 2.0
+        return dy, dx
+    # np.gradient: central differences inside, one-sided at the edges; zero on a 1-texel axis.
+    dy = np.gradient(h, axis=0) if h.shape[0] > 1 else np.zeros_like(h)
+    dx = np.gradient(h, axis=1) if h.shape[1] > 1 else np.zeros_like(h)
+    return dy, dx
+
+
+def encode_normal_map(normals: ArrayLike) -> U8:
+    """Store unit normals as RGBA8 texels: each component c in [-1, 1] becomes (c + 1) * 127.5.
+
+    Rounded to nearest (127.5 rounds to 128), so the flat normal (0, 0, 1) is (128, 128, 255)
+    and a shader's 2 * c - 1 decodes it to within 1/255. Alpha is 255.
+
+    Args:
+        normals: (h, w, 3) float, components in [-1, 1] (values outside are clamped).
+
+    Returns:
+        (h, w, 4) uint8 RGBA.
+    """
+    n = np.asarray(normals, dtype=np.float64)
+    if n.ndim != 3 or n.shape[2] != 3:
+        raise ValueError(f"normals must have shape (h, w, 3), got {n.shape}")
+    if not np.isfinite(n).all():
+        raise ValueError("normals must be finite")
+    rgb = np.rint((np.clip(n, -1.0, 1.0) + 1.0) * 127.5)
+    alpha = np.full((*n.shape[:2], 1), 255.0)
+    encoded: U8 = np.concatenate([rgb, alpha], axis=-1).astype(np.uint8)
+    return encoded
