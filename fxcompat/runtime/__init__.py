@@ -1,0 +1,25 @@
+"""The GL runtime: the EGL context, the XNA-shaped Effect, render states and offscreen drawing."""
+
+from fxcompat.runtime.context import create_context, renderer_name, shared_context
+from fxcompat.runtime.effect import (
+    Effect,
+    EffectParameter,
+    EffectPass,
+    EffectTechnique,
+    upload_texture,
+)
+from fxcompat.runtime.render import CORNFLOWER_BLUE, RenderTarget, render_effect
+
+__all__ = [
+    "CORNFLOWER_BLUE",
+    "Effect",
+    "EffectParameter",
+    "EffectPass",
+    "EffectTechnique",
+    "RenderTarget",
+    "create_context",
+    "render_effect",
+    "renderer_name",
+    "shared_context",
+    "upload_texture",
+]

@@ -1,0 +1,317 @@
+"""The XNA-shaped `Effect`: parameters by name, techniques, passes, `apply()` and drawing.
+
+`effect.parameters["World"].set_value(m)`, `effect.current_technique = effect.techniques[...]`,
+`for p in effect.current_technique.passes: p.apply(); p.draw(mesh)`. Values live in Python until
+a pass is applied; GL programs, textures, samplers and vertex arrays are made on first use on
+the effect's context and cached. Matrices are numpy 4x4 in XNA `Matrix` memory order and upload
+unchanged (see the convention in `glsl/lower.py`).
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterator
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+from fxcompat.compiler import CompiledEffect
+from fxcompat.content import MeshData, TextureData, build_vertex_channels
+from fxcompat.diagnostics import Code, DiagnosticSink, FxError
+from fxcompat.effect import Parameter, Pass, value_shape
+from fxcompat.glsl import PassGLSL
+from fxcompat.runtime import states as st
+from fxcompat.runtime.context import shared_context
+from fxcompat.types import Array, Kind, Sampler, Texture, kind_of
+
+_DRIVER_LINE = re.compile(r"(\d+):(\d+)\((\d+)\)")
+
+
+class EffectParameter:
+    """One effect parameter: its declaration and the value the application set."""
+
+    def __init__(self, declaration: Parameter):
+        self.declaration = declaration
+        self._value: Any = None
+        self.version = 0  # bumped on every set, so cached GL textures know when to re-upload
+
+    name = property(lambda self: self.declaration.name)
+    semantic = property(lambda self: self.declaration.semantic)
+    annotations = property(lambda self: self.declaration.annotations)
+    type = property(lambda self: self.declaration.type)
+
+    @property
+    def value(self) -> Any:
+        """The value set, else the initializer's default, else zeros (textures: None)."""
+        if self._value is not None:
+            return self._value
+        if self.declaration.default is not None:
+            return self.declaration.default
+        if isinstance(self.type, Texture | Sampler):
+            return None
+        return np.zeros(value_shape(self.type))
+
+    def set_value(self, value: Any) -> None:
+        """Set a number/array of the parameter's shape, or a TextureData for a texture."""
+        t = self.type
+        if isinstance(t, Sampler):
+            raise FxError.at(Code.PARAMETER, f"{self.name!r} is a sampler; set its texture instead")
+        if isinstance(t, Texture):
+            if value is not None and not isinstance(value, TextureData):
+                raise FxError.at(Code.PARAMETER, f"{self.name!r} expects a texture, not {type(value).__name__}")
+            self._value = value
+        else:
+            self._value = self._checked_array(value)
+        self.version += 1
+
+    def _checked_array(self, value: Any) -> npt.NDArray[np.float64]:
+        shape = value_shape(self.type)
+        try:
+            array = np.asarray(value, dtype=np.float64)
+        except (TypeError, ValueError):
+            raise FxError.at(Code.PARAMETER,
+                             f"{self.name!r} expects a {self.type} value, not {value!r}") from None  # fmt: skip
+        if array.size == 1 and shape == ():
+            array = array.reshape(())
+        if array.shape != shape:
+            raise FxError.at(
+                Code.PARAMETER,
+                f"{self.name!r} is a {self.type}: expected shape {shape}, got {array.shape}",
+            )
+        return array
+
+    def __repr__(self) -> str:
+        return f"EffectParameter({self.name!r}, {self.type})"
+
+
+class EffectParameterCollection:
+    """Parameters by name (`KeyError` becomes an FxError naming the known ones)."""
+
+    def __init__(self, parameters: list[EffectParameter]):
+        self._by_name = {p.name: p for p in parameters}
+
+    def __getitem__(self, name: str) -> EffectParameter:
+        try:
+            return self._by_name[name]
+        except KeyError:
+            known = ", ".join(sorted(self._by_name)) or "none"
+            raise FxError.at(Code.PARAMETER,
+                             f"the effect has no parameter {name!r} (it has: {known})") from None  # fmt: skip
+
+    def __contains__(self, name: object) -> bool:
+        return name in self._by_name
+
+    def __iter__(self) -> Iterator[EffectParameter]:
+        return iter(self._by_name.values())
+
+    def __len__(self) -> int:
+        return len(self._by_name)
+
+    def by_semantic(self, semantic: str) -> EffectParameter | None:
+        wanted = semantic.upper()
+        return next((p for p in self if (p.semantic or "").upper() == wanted), None)
+
+
+class EffectPass:
+    """One pass: its GLSL, GL program (made on first use), render states and draw call."""
+
+    def __init__(self, effect: Effect, model: Pass, glsl: PassGLSL):
+        self.effect = effect
+        self.model = model
+        self.glsl = glsl
+        self.name = model.name
+        self.annotations = model.annotations
+        self._program: Any = None
+        self._vaos: dict[int, Any] = {}
+        self._samplers: list[Any] = []
+        self.warnings = DiagnosticSink()
+        self.states = st.resolve_pass_states(model, self.warnings)
+
+    @property
+    def program(self) -> Any:
+        if self._program is None:
+            self._program = self._compile()
+        return self._program
+
+    def _compile(self) -> Any:
+        ctx = self.effect.ctx
+        try:
+            return ctx.program(vertex_shader=self.glsl.vertex, fragment_shader=self.glsl.fragment)
+        except Exception as exc:  # moderngl reports driver compile/link errors as Exception
+            raise self.effect.driver_error(str(exc)) from None
+
+    def apply(self) -> None:
+        """Upload parameters, bind textures and samplers, set the pass's render states."""
+        program = self.program
+        for uniform in self.glsl.interface.uniforms:
+            if uniform.glsl_name in program:
+                program[uniform.glsl_name].write(_uniform_bytes(self.effect.parameters[uniform.name]))
+        for binding in self.glsl.interface.samplers:
+            if binding.glsl_name in program:
+                program[binding.glsl_name].value = binding.unit
+            texture = self.effect.gl_texture(binding.texture)
+            texture.use(location=binding.unit)
+            self._sampler(binding).use(location=binding.unit)
+        st.apply_pass_states(self.effect.ctx, self.states)
+
+    def _sampler(self, binding: Any) -> Any:
+        while len(self._samplers) <= binding.unit:
+            self._samplers.append(None)
+        if self._samplers[binding.unit] is None:
+            settings = st.resolve_sampler(self.effect.model.samplers.get(binding.sampler))
+            sampler = self.effect.ctx.sampler(
+                filter=(settings.min_filter, settings.mag_filter),
+                repeat_x=settings.repeat[0],
+                repeat_y=settings.repeat[1],
+                anisotropy=settings.anisotropy,
+            )
+            if settings.border is not None:
+                sampler.border_color = settings.border
+            self._samplers[binding.unit] = sampler
+        return self._samplers[binding.unit]
+
+    def draw(self, mesh: MeshData) -> None:
+        """Draw `mesh` with this pass (call `apply()` first, as in XNA)."""
+        vao = self._vaos.get(id(mesh))
+        if vao is None:
+            vao = self._vertex_array(mesh)
+            self._vaos[id(mesh)] = vao
+        vao.render()
+
+    def _vertex_array(self, mesh: MeshData) -> Any:
+        ctx, program = self.effect.ctx, self.program
+        attributes = self.glsl.interface.attributes
+        channels = build_vertex_channels(mesh, [a.semantic for a in attributes])
+        content = []
+        for attribute in attributes:
+            if attribute.name not in program:
+                continue  # the driver optimized the input away
+            data = np.ascontiguousarray(channels[attribute.semantic], dtype="f4")
+            content.append((ctx.buffer(data.tobytes()), f"{data.shape[1]}f", attribute.name))
+        indices = ctx.buffer(np.ascontiguousarray(mesh.faces, dtype="u4").tobytes())
+        return ctx.vertex_array(program, content, index_buffer=indices, index_element_size=4)
+
+
+class EffectTechnique:
+    def __init__(self, name: str, passes: list[EffectPass], annotations: dict[str, Any]):
+        self.name = name
+        self.passes = passes
+        self.annotations = annotations
+
+    def __repr__(self) -> str:
+        return f"EffectTechnique({self.name!r}, {len(self.passes)} passes)"
+
+
+class TechniqueCollection:
+    def __init__(self, techniques: list[EffectTechnique]):
+        self._items = techniques
+
+    def __getitem__(self, key: str | int) -> EffectTechnique:
+        if isinstance(key, int):
+            return self._items[key]
+        for technique in self._items:
+            if technique.name == key:
+                return technique
+        names = ", ".join(t.name for t in self._items)
+        raise FxError.at(Code.PARAMETER, f"the effect has no technique {key!r} (it has: {names})")
+
+    def __iter__(self) -> Iterator[EffectTechnique]:
+        return iter(self._items)
+
+    def __len__(self) -> int:
+        return len(self._items)
+
+
+class Effect:
+    """A compiled effect bound to a GL context (the shared EGL one unless given)."""
+
+    def __init__(self, compiled: CompiledEffect, ctx: Any = None):
+        self.compiled = compiled
+        self.model = compiled.model
+        self._ctx = ctx
+        self.parameters = EffectParameterCollection(
+            [EffectParameter(p) for p in self.model.parameters.values()]
+        )
+        self.techniques = TechniqueCollection([self._technique(t) for t in self.model.techniques])
+        self.current_technique = self.techniques[0]
+        self._textures: dict[str, tuple[int, Any]] = {}
+
+    def _technique(self, technique: Any) -> EffectTechnique:
+        passes = [EffectPass(self, p, self.compiled.translation.pass_(technique.name, p.name))
+                  for p in technique.passes]  # fmt: skip
+        return EffectTechnique(technique.name, passes, technique.annotations)
+
+    @property
+    def ctx(self) -> Any:
+        if self._ctx is None:
+            self._ctx = shared_context()
+        return self._ctx
+
+    @property
+    def warnings(self) -> list[Any]:
+        found = list(self.compiled.warnings)
+        for technique in self.techniques:
+            for p in technique.passes:
+                found += p.warnings.items
+        return found
+
+    def gl_texture(self, name: str | None) -> Any:
+        """The GL texture of texture parameter `name`; unset textures sample opaque black."""
+        parameter = self.parameters[name] if name and name in self.parameters else None
+        data = parameter.value if parameter else None
+        version = parameter.version if parameter else -1
+        key = name or ""
+        cached = self._textures.get(key)
+        if cached is not None and cached[0] == version:
+            return cached[1]
+        texture = upload_texture(self.ctx, data)
+        self._textures[key] = (version, texture)
+        return texture
+
+    def driver_error(self, message: str) -> FxError:
+        """A driver compile/link error with GLSL `file:line` mapped back to the .fx file."""
+        files = self.compiled.preprocessed.files
+        match = _DRIVER_LINE.search(message)
+        span = None
+        if match and int(match.group(1)) < len(files):
+            from fxcompat.source import Span
+
+            source = files[int(match.group(1))]
+            span = Span.point(source, int(match.group(2)), 1)
+        first = message.strip().splitlines()[-1] if message.strip() else message
+        return FxError.at(Code.DRIVER, f"the OpenGL driver rejected the shader: {first}", span)
+
+    def clone(self) -> Effect:
+        twin = Effect(self.compiled, self._ctx)
+        for parameter in self.parameters:
+            twin.parameters[parameter.name]._value = parameter._value
+        return twin
+
+
+_BLACK = np.array([[[0, 0, 0, 255]]], dtype=np.uint8)
+
+
+def upload_texture(ctx: Any, data: TextureData | None) -> Any:
+    """A GL 2D texture with every mip level of `data` (row 0 = top, as uploaded by D3D)."""
+    levels = data.levels if data is not None else (_BLACK,)
+    base = levels[0]
+    texture = ctx.texture((base.shape[1], base.shape[0]), 4, np.ascontiguousarray(base).tobytes())
+    if len(levels) > 1:
+        texture.build_mipmaps(0, len(levels) - 1)  # allocates the chain; our levels overwrite it
+        for index, level in enumerate(levels[1:], start=1):
+            texture.write(np.ascontiguousarray(level).tobytes(), level=index)
+    return texture
+
+
+def _uniform_bytes(parameter: EffectParameter) -> bytes:
+    value = np.asarray(parameter.value)
+    kind = kind_of(parameter.type)
+    if isinstance(parameter.type, Array):
+        kind = kind_of(parameter.type.element)
+    if kind in (Kind.INT, Kind.BOOL):
+        return np.ascontiguousarray(value, dtype="i4").tobytes()
+    if kind is Kind.UINT:
+        return np.ascontiguousarray(value, dtype="u4").tobytes()
+    # Row-major float32 bytes: for matrices this is XNA memory order, read by GLSL as columns.
+    return np.ascontiguousarray(value, dtype="f4").tobytes()
