@@ -24,6 +24,7 @@ from fxcompat.content import (
     torus,
     uv_sphere,
     write_obj,
+    y_up,
 )
 from fxcompat.diagnostics import Code, DiagnosticSink, FxError
 
@@ -175,8 +176,9 @@ def test_load_model_reads_glb_uvs_in_d3d_orientation(tmp_path: Path) -> None:
 
 
 @pytest.mark.parametrize("name, make", [("sphere", uv_sphere), ("torus", torus)])
-def test_shipped_models_are_the_64x32_primitives(name: str, make: object) -> None:
-    assert_same_mesh(load_model(ROOT / "models" / f"{name}.obj"), make())  # type: ignore[operator]
+def test_shipped_models_are_the_64x32_primitives_standing_y_up(name: str, make: object) -> None:
+    expected = y_up(make())  # type: ignore[operator]
+    assert_same_mesh(load_model(ROOT / "models" / f"{name}.obj"), expected)
 
 
 # --- build_vertex_channels ---------------------------------------------------------------------

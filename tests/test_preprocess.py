@@ -7,10 +7,13 @@ from pathlib import Path
 
 import pytest
 
-from fxcompat import preprocess as pp_module
+import importlib
 from fxcompat.diagnostics import Code, Diagnostic, FxError
 from fxcompat.preprocess import Preprocessed, preprocess
 from fxcompat.source import SourceFile
+
+# The package exports a function named like this module, so fetch the module itself.
+pp_module = importlib.import_module("fxcompat.preprocess")
 
 
 def run(text: str, **options: object) -> Preprocessed:

@@ -6,7 +6,7 @@ when TANGENT0/BINORMAL0 are read), and images load into `TextureData` (row 0 the
 """
 
 from fxcompat.content.mesh import MeshData, build_vertex_channels, generate_normals, load_model
-from fxcompat.content.primitives import torus, uv_sphere, write_obj
+from fxcompat.content.primitives import torus, uv_sphere, write_obj, y_up
 from fxcompat.content.tangents import TangentFrames, tangent_frames
 from fxcompat.content.textures import (
     TextureData,
@@ -33,4 +33,5 @@ __all__ = [
     "torus",
     "uv_sphere",
     "write_obj",
+    "y_up",
 ]

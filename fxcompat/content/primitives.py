@@ -22,15 +22,13 @@ without a jump in UV.
 from __future__ import annotations
 
 import io
-import os
-import tempfile
 from os import PathLike
-from pathlib import Path
 
 import numpy as np
 from numpy.typing import NDArray
 
 from fxcompat.content.mesh import MeshData
+from fxcompat.files import write_text_atomically
 
 F64 = NDArray[np.float64]
 Index = NDArray[np.int64]
@@ -147,6 +145,21 @@ def _sphere_faces(segments: int, rings: int) -> Index:
     return np.concatenate([caps_n, quads, caps_s])
 
 
+def y_up(mesh: MeshData) -> MeshData:
+    """`mesh` turned -90 degrees about x, (x, y, z) -> (x, z, -y): its z axis becomes +y.
+
+    A proper rotation, so winding, UVs and tangent handedness are unchanged; the shipped models
+    stand this way because XNA models are y-up.
+    """
+
+    def turn(v: NDArray[np.float32]) -> F64:
+        a = np.asarray(v, dtype=np.float64)
+        return np.stack([a[:, 0], a[:, 2], -a[:, 1]], axis=1)
+
+    normals = None if mesh.normals is None else turn(mesh.normals)
+    return MeshData(turn(mesh.positions), mesh.faces, normals, mesh.uvs, mesh.colors, mesh.name)
+
+
 def write_obj(mesh: MeshData, path: str | PathLike[str]) -> None:
     """Write `mesh` as a standard Wavefront OBJ, undoing the importer's XNA conversions.
 
@@ -175,7 +188,7 @@ def write_obj(mesh: MeshData, path: str | PathLike[str]) -> None:
     if mesh.normals is not None:
         np.savetxt(text, mesh.normals, fmt="vn %.9g %.9g %.9g")
     text.write(_face_lines(mesh))
-    _write_atomically(Path(path), text.getvalue())
+    write_text_atomically(path, text.getvalue())
 
 
 def _face_lines(mesh: MeshData) -> str:
@@ -191,19 +204,3 @@ def _face_lines(mesh: MeshData) -> str:
     out = io.StringIO()
     np.savetxt(out, np.repeat(faces, per_corner, axis=1), fmt="f " + " ".join([corner] * 3))
     return out.getvalue()
-
-
-def _write_atomically(path: Path, text: str) -> None:
-    """Write `text` to a temporary file next to `path`, then rename it over `path`."""
-    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(handle, "w", encoding="ascii", newline="\n") as file:
-            file.write(text)
-        # mkstemp makes the file private (0600); give it the mode a plain open() would.
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(temporary, 0o666 & ~umask)
-        os.replace(temporary, path)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
