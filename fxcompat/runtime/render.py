@@ -26,6 +26,9 @@ class RenderTarget:
         if not (0 < width <= 16384 and 0 < height <= 16384):
             raise ValueError(f"render size must be 1..16384 pixels per side, not {size}")
         self.ctx = ctx
+        # Rebound on release: moderngl re-binds its current framebuffer when it creates the
+        # next one, and GL must never be left pointing at a deleted framebuffer.
+        self.previous = ctx.detect_framebuffer()
         self.size = (width, height)
         self.color = ctx.renderbuffer((width, height), 4)
         self.depth = ctx.depth_renderbuffer((width, height))
@@ -42,6 +45,7 @@ class RenderTarget:
         return np.frombuffer(data, dtype=np.uint8).reshape(height, width, 4).copy()
 
     def release(self) -> None:
+        self.previous.use()
         for resource in (self.framebuffer, self.color, self.depth):
             resource.release()
 

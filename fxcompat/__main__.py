@@ -1,0 +1,7 @@
+"""`python -m fxcompat` runs the command line."""
+
+import sys
+
+from fxcompat.cli import main
+
+sys.exit(main())
