@@ -106,9 +106,12 @@ def parse(pre: Preprocessed) -> ast.Module:
 def _syntax_error(exc: UnexpectedInput, pre: Preprocessed) -> FxError:
     line = getattr(exc, "line", None) or pre.text.count("\n") + 1
     col = getattr(exc, "column", None) or 1
-    if isinstance(exc, UnexpectedEOF) or line < 1:
+    at_end = isinstance(exc, UnexpectedToken) and exc.token.type == "$END"
+    if isinstance(exc, UnexpectedEOF) or at_end or line < 1:
         line, col = _last_position(pre.text)
-    span = pre.line_map.span(line, col)
+    token = getattr(exc, "token", None)
+    end = getattr(token, "end_column", None) if token is not None and token.type != "$END" else None
+    span = pre.line_map.span(line, col, line, end)
     return FxError.at(Code.SYNTAX, f"syntax error: {_describe(exc)}", span)
 
 

@@ -137,7 +137,9 @@ def match_mul(args: Sequence[Type]) -> Match:
     if isinstance(a, Scalar) or isinstance(b, Scalar):
         shaped = b if isinstance(a, Scalar) else a
         return Match((with_kind(a, kind), with_kind(b, kind)), with_kind(shaped, kind))
-    (ar, ac), (br, bc) = dims(a), dims(b)
+    # A vector is a row on the left of mul and a column on the right.
+    ar, ac = dims(a)
+    br, bc = (b.size, 1) if isinstance(b, Vector) else dims(b)
     inner = min(ac, br)
     left = numeric(kind, ar, inner) if isinstance(a, Matrix) else numeric(kind, inner)
     right = numeric(kind, inner, bc) if isinstance(b, Matrix) else numeric(kind, inner)

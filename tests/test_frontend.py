@@ -1,0 +1,171 @@
+"""Parser and type checker: the constructs effect files use, HLSL's conversion rules, and
+located diagnostics."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pytest
+
+from fxcompat import ast
+from fxcompat.diagnostics import Code, FxError
+from fxcompat.parse import parse
+from fxcompat.preprocess import preprocess
+from fxcompat.source import SourceFile
+from fxcompat.typecheck import TypedModule, check
+
+
+def module(text: str) -> ast.Module:
+    return parse(preprocess(SourceFile("t.fx", text)))
+
+
+def typed(text: str) -> TypedModule:
+    return check(module(text))
+
+
+def body_exprs(tm: TypedModule, function: str) -> list[Any]:
+    info = tm.function(function)
+    assert info is not None
+    return [s.expr for s in info.decl.body.stmts if isinstance(s, ast.ExprStmt)]  # type: ignore[union-attr]
+
+
+def test_parser_builds_every_construct_of_an_effect_file() -> None:
+    m = module(
+        """
+        struct VSOut { float4 p : POSITION; nointerpolation float2 t : TEXCOORD0; };
+        static const float k[2] = {1, 2.5f};
+        float4 g : DIFFUSE < string UIName = "Tint"; float UIMin = 0.0; > = 1;
+        texture T; sampler S = sampler_state { texture = <T>; AddressU = Clamp; };
+        VSOut f(in VSOut s, uniform int n = 3) {
+            VSOut o = (VSOut)0;
+            for (int i = 0; i < n; i++) { o.p += s.p * k[i]; if (i > 1) break; else continue; }
+            [unroll] while (n > 0) n--;
+            do { o.t.xy = s.t.yx; } while (false);
+            return o;
+        }
+        technique10 Tech < int x = 1; > {
+            pass { VertexShader = compile vs_3_0 f(2); PixelShader = NULL;
+                   ZEnable = true; ColorWriteEnable = Red | Green; }
+        }
+        """
+    )
+    kinds = [type(d).__name__ for d in m.decls]
+    assert kinds == ["StructDecl", "DeclStmt", "DeclStmt", "DeclStmt", "DeclStmt", "FunctionDecl",
+                     "Technique"]  # fmt: skip
+    struct = m.decls[0]
+    assert isinstance(struct, ast.StructDecl)
+    assert struct.fields[1].modifiers == ("nointerpolation",)
+    g = m.decls[2].decls[0]  # type: ignore[union-attr]
+    assert g.semantic == "DIFFUSE" and [a.name for a in g.annotations] == ["UIName", "UIMin"]
+    technique = m.decls[-1]
+    assert isinstance(technique, ast.Technique) and technique.keyword == "technique10"
+    compile_ = technique.passes[0].states[0].value
+    assert isinstance(compile_, ast.CompileShader) and compile_.profile == "vs_3_0"
+
+
+def test_struct_cast_needs_the_struct_to_be_a_type_name() -> None:
+    m = module("struct S { float a; }; float f() { S s = (S)0; return s.a; }")
+    decl = m.decls[1].body.stmts[0].decls[0]  # type: ignore[union-attr]
+    assert isinstance(decl.init, ast.Cast) and decl.init.type.name == "S"
+
+
+def test_spans_point_into_the_original_file() -> None:
+    m = module("\n\nfloat4 PS() : COLOR0\n{\n    return 1;\n}\n")
+    function = m.decls[0]
+    assert isinstance(function, ast.FunctionDecl)
+    ret = function.body.stmts[0]  # type: ignore[union-attr]
+    assert (ret.span.file, ret.span.line, ret.span.col) == ("t.fx", 5, 5)
+
+
+@pytest.mark.parametrize(
+    "source, line, col, text",
+    [
+        ("float4 x = 1\nfloat y;", 2, 1, "unexpected 'float'"),
+        ("float f() { return 1; ", 1, 22, "unexpected end of file"),
+        ("float f() { return @; }", 1, 20, "unexpected character '@'"),
+    ],
+)
+def test_syntax_errors_are_x3000_at_the_offending_token(
+    source: str, line: int, col: int, text: str
+) -> None:
+    with pytest.raises(FxError) as info:
+        module(source)
+    (diagnostic,) = info.value.diagnostics
+    assert diagnostic.code is Code.SYNTAX
+    assert (diagnostic.span.line, diagnostic.span.col) == (line, col)  # type: ignore[union-attr]
+    assert text in diagnostic.message
+
+
+# ---- implicit conversions, as DESIGN §3 states them -----------------------------------------
+
+CONVERSION_CASES = [
+    # (statement inside a function with locals v4, v3, m44, m33, s, i), expected warnings
+    ("v3 = v4;", ["X3206"]),
+    ("v4 = s;", []),
+    ("s = dot(v4, v3);", ["X3206"]),
+    ("v4 = mul(v3, m44);", ["X3206"]),
+    ("v3 = mul(v3, m33);", []),
+    ("v4 = mul(m44, v4);", []),
+    ("m33 = (float3x3)m44;", []),
+    ("m33 = m44;", ["X3206"]),
+    ("s = i;", []),
+    ("v4 = saturate(dot(v3, v3));", []),
+]
+
+PRELUDE = "float4 v4; float3 v3; float4x4 m44; float3x3 m33; float s; int i;"
+
+
+@pytest.mark.parametrize("statement, warnings", CONVERSION_CASES)
+def test_implicit_conversions_warn_as_fxc_does(statement: str, warnings: list[str]) -> None:
+    tm = typed(f"void f() {{ {PRELUDE} {statement} }}")
+    assert [w.code.value for w in tm.warnings] == warnings
+
+
+def test_checker_makes_conversions_explicit() -> None:
+    tm = typed(f"void f() {{ {PRELUDE} v3 = v4; v4 = s; }}")
+    first, second = body_exprs(tm, "f")
+    assert isinstance(first.value, ast.Convert) and first.value.to == "float3"
+    assert isinstance(second.value, ast.Convert) and second.value.to == "float4"
+
+
+def test_mul_result_shapes() -> None:
+    tm = typed(f"void f() {{ {PRELUDE} mul(v3, m44); mul(m44, v4); mul(m44, m44); mul(v4, v4); }}")
+    types = [str(tm.type_of(e)) for e in body_exprs(tm, "f")]
+    assert types == ["float4", "float4", "float4x4", "float"]
+
+
+@pytest.mark.parametrize(
+    "statement, code, message",
+    [
+        ("x = 1;", Code.UNDECLARED, "undeclared identifier 'x'"),
+        ("m44 = v3;", Code.TYPE_MISMATCH, "cannot implicitly convert from 'float3' to 'float4x4'"),
+        ("v4.xq = 1;", Code.BAD_SWIZZLE, "invalid subscript 'xq'"),
+        ("s = frobnicate(s);", Code.UNDECLARED, "undeclared identifier 'frobnicate'"),
+        ("s = noise(s);", Code.UNSUPPORTED, "'noise' is not supported"),
+        ("s = dot(m44, v4);", Code.NO_MATCHING_OVERLOAD, "dot: expects a vector"),
+    ],
+)
+def test_semantic_errors_are_located_and_plain(statement: str, code: Code, message: str) -> None:
+    with pytest.raises(FxError) as info:
+        typed(f"void f() {{ {PRELUDE}\n {statement} }}")
+    (diagnostic,) = info.value.diagnostics
+    assert diagnostic.code is code and message in diagnostic.message
+    assert diagnostic.span is not None and diagnostic.span.line == 2
+
+
+def test_several_errors_are_reported_in_one_run() -> None:
+    with pytest.raises(FxError) as info:
+        typed("void f() { a = 1; b = 2; float c = d; }")
+    assert [d.message for d in info.value.diagnostics] == [
+        "undeclared identifier 'a'", "undeclared identifier 'b'", "undeclared identifier 'd'"]  # fmt: skip
+
+
+def test_assigning_a_uniform_is_an_error() -> None:
+    with pytest.raises(FxError, match="cannot assign to a uniform parameter"):
+        typed("float4x4 World; void f() { World[0] = 1; }")
+
+
+def test_locals_shadow_globals_of_the_same_name() -> None:
+    tm = typed("float4x4 View; float3 f() { float3 View = 1; return View; }")
+    (ret,) = [s for s in tm.function("f").decl.body.stmts if isinstance(s, ast.Return)]  # type: ignore[union-attr]
+    assert str(tm.type_of(ret.value)) == "float3"
