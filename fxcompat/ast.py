@@ -16,13 +16,11 @@ from fxcompat.source import Span
 
 NO_SPAN = Span("<generated>", 0, 0, 0, 0)
 
-node = dataclass(frozen=True, slots=True, kw_only=False)
-
 
 # ---- types ---------------------------------------------------------------------------------
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class TypeSpec:
     # name: a built-in type keyword (float4x4, sampler2D, vector, ...) or a struct/typedef name;
     # params: template arguments of vector<T,N> / matrix<T,R,C>; modifiers: const, row_major ...
@@ -35,14 +33,14 @@ class TypeSpec:
 # ---- expressions ---------------------------------------------------------------------------
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class Name:
     # A reference to a variable, parameter or global by identifier.
     ident: str
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class Literal:
     # value: the number or bool; kind: 'int' | 'float' | 'bool'; text: as written (suffix kept).
     value: int | float | bool
@@ -51,7 +49,7 @@ class Literal:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class UnaryOp:
     # op: '-', '+', '!', '~', '++', '--' applied before operand.
     op: str
@@ -59,7 +57,7 @@ class UnaryOp:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class PostfixOp:
     # op: '++' or '--' applied after operand.
     op: str
@@ -67,7 +65,7 @@ class PostfixOp:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class BinaryOp:
     # A C binary operator (arithmetic, comparison, logical, bitwise, shift) on left and right.
     op: str
@@ -76,7 +74,7 @@ class BinaryOp:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class Assign:
     # target op= value; op is '=' or a compound operator such as '+='.
     op: str
@@ -85,7 +83,7 @@ class Assign:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class Conditional:
     # cond ? then : otherwise (component-wise in HLSL for vector conditions).
     cond: Expr
@@ -94,7 +92,7 @@ class Conditional:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class Comma:
     # left, right: evaluates both, yields right.
     left: Expr
@@ -102,7 +100,7 @@ class Comma:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class Call:
     # A call of an intrinsic or user function by name.
     callee: str
@@ -110,7 +108,7 @@ class Call:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class Constructor:
     # type(args): float4(v, 1.0), float3x3(r0, r1, r2).
     type: TypeSpec
@@ -118,7 +116,7 @@ class Constructor:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class Cast:
     # (type)operand, including (Struct)0 zero-construction.
     type: TypeSpec
@@ -126,7 +124,7 @@ class Cast:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class Member:
     # obj.name: a struct member, a swizzle (.xyz/.rgba) or a matrix element (._m01/._12).
     obj: Expr
@@ -134,7 +132,7 @@ class Member:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class Index:
     # obj[index]: array element, vector component or matrix row.
     obj: Expr
@@ -142,21 +140,21 @@ class Index:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class InitList:
     # { a, b, {c, d} }: a brace initializer, flattened by the checker as HLSL does.
     items: tuple[Expr, ...]
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class StringLiteral:
     # "text" (annotations only); value is unescaped.
     value: str
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class Convert:
     # Inserted by the checker only: an implicit conversion of operand to the type named by
     # `to` (a types.Type rendered by name; the checker's side table holds the real type).
@@ -188,14 +186,14 @@ Expr = (
 # ---- sampler states, annotations -----------------------------------------------------------
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class TextureRef:
     # <Name> on the right of `Texture =` in a sampler_state or pass.
     name: str
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class CompileShader:
     # compile profile entry(args): the shader of a pass, with compile-time uniform arguments.
     profile: str
@@ -204,7 +202,7 @@ class CompileShader:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class NullValue:
     # `NULL` as a state value (no shader for this stage).
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
@@ -213,7 +211,7 @@ class NullValue:
 StateValue = Expr | TextureRef | CompileShader | NullValue
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class StateAssign:
     # name[index] = value; in a sampler_state block or a pass.
     name: str
@@ -222,14 +220,14 @@ class StateAssign:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class SamplerStateBlock:
     # sampler_state { states }
     states: tuple[StateAssign, ...]
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class Annotation:
     # <type name = value;> attached to a parameter, technique or pass.
     type: TypeSpec
@@ -238,7 +236,7 @@ class Annotation:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class Register:
     # : register(space, slot[index]) or : packoffset(c0.x); kept for the effect model.
     kind: str
@@ -249,7 +247,7 @@ class Register:
 # ---- declarations --------------------------------------------------------------------------
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class VarDecl:
     # One declared variable (global, local or struct-free): storage classes, type, name, array
     # sizes, semantic, register, annotations and initializer (or sampler_state block).
@@ -264,7 +262,7 @@ class VarDecl:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class StructField:
     # A struct member with interpolation modifiers and semantic.
     modifiers: tuple[str, ...]
@@ -275,7 +273,7 @@ class StructField:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class StructDecl:
     # struct name { fields };
     name: str
@@ -283,7 +281,7 @@ class StructDecl:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class TypedefDecl:
     # typedef type name[dims];
     type: TypeSpec
@@ -292,7 +290,7 @@ class TypedefDecl:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class Param:
     # A function parameter: in/out/inout/uniform modifiers, type, name, semantic, default.
     modifiers: tuple[str, ...]
@@ -307,41 +305,41 @@ class Param:
 # ---- statements ----------------------------------------------------------------------------
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class Block:
     # { statements }
     stmts: tuple[Stmt, ...]
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class DeclStmt:
     # One local declaration statement declaring one or more variables.
     decls: tuple[VarDecl, ...]
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class ExprStmt:
     # expr;
     expr: Expr
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class EmptyStmt:
     # ;
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class Return:
     # return value;
     value: Expr | None
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class If:
     # [attributes] if (cond) then else otherwise
     attributes: tuple[str, ...]
@@ -351,7 +349,7 @@ class If:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class For:
     # [attributes] for (init; cond; step) body
     attributes: tuple[str, ...]
@@ -362,7 +360,7 @@ class For:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class While:
     # [attributes] while (cond) body
     attributes: tuple[str, ...]
@@ -371,7 +369,7 @@ class While:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class DoWhile:
     # [attributes] do body while (cond);
     attributes: tuple[str, ...]
@@ -380,17 +378,17 @@ class DoWhile:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class Break:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class Continue:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class Discard:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
@@ -411,7 +409,7 @@ Stmt = (
 )
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class FunctionDecl:
     # A function: storage classes, return type, name, params, return semantic, body (None for a
     # forward declaration).
@@ -424,7 +422,7 @@ class FunctionDecl:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class Pass:
     # pass name <annotations> { states }
     name: str | None
@@ -433,7 +431,7 @@ class Pass:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class Technique:
     # technique[10] name <annotations> { passes }; keyword: the spelling used.
     keyword: str
@@ -446,15 +444,29 @@ class Technique:
 Decl = StructDecl | TypedefDecl | DeclStmt | FunctionDecl | Technique
 
 
-@node
+@dataclass(frozen=True, slots=True)
 class Module:
     # A whole effect file after preprocessing: its top-level declarations in source order.
     decls: tuple[Decl, ...]
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-Node = Expr | StateValue | Stmt | Decl | Module | TypeSpec | Annotation | Register
-Node = Node | VarDecl | StructField | Param | Pass | StateAssign | SamplerStateBlock
+Node = (
+    Expr
+    | StateValue
+    | Stmt
+    | Decl
+    | Module
+    | TypeSpec
+    | Annotation
+    | Register
+    | VarDecl
+    | StructField
+    | Param
+    | Pass
+    | StateAssign
+    | SamplerStateBlock
+)
 
 
 # ---- traversal -----------------------------------------------------------------------------

@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from fxcompat.compiler import CompiledEffect, compile_effect
 from fxcompat.diagnostics import Code, FxError, Severity
@@ -47,23 +48,42 @@ def _parser() -> argparse.ArgumentParser:
     translate = commands.add_parser("translate", help="print or write the GLSL of every pass")
     _add_effect_arguments(translate)
     translate.add_argument("-o", "--output", type=Path, help="directory to write the files to")
-    translate.add_argument("--stage", choices=STAGES, default="glsl",
-                           help="print the output of an earlier stage instead")  # fmt: skip
+    translate.add_argument(
+        "--stage",
+        choices=STAGES,
+        default="glsl",
+        help="print the output of an earlier stage instead",
+    )
     translate.set_defaults(handler=run_translate)
 
     render = commands.add_parser("render", help="render the effect on a model to a PNG")
     _add_effect_arguments(render)
-    render.add_argument("--model", required=True,
-                        help="model file (OBJ, glTF/GLB, PLY, STL, OFF) or 'sphere' / 'torus'")  # fmt: skip
+    render.add_argument(
+        "--model",
+        required=True,
+        help="model file (OBJ, glTF/GLB, PLY, STL, OFF) or 'sphere' / 'torus'",
+    )
     render.add_argument("--texture", action="append", default=[], metavar="NAME=PATH")
-    render.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
-                        help="parameter value: a number or comma-separated numbers")  # fmt: skip
+    render.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="parameter value: a number or comma-separated numbers",
+    )
     render.add_argument("--technique", help="technique name (default: the first)")
     render.add_argument("--size", default="512x512", metavar="WxH")
-    render.add_argument("--clear", default="0.392,0.584,0.929,1", metavar="R,G,B,A",
-                        help="background colour (default XNA's CornflowerBlue)")  # fmt: skip
-    render.add_argument("--keep-alpha", action="store_true",
-                        help="keep the alpha the shader wrote (default: opaque, as a screen shows)")  # fmt: skip
+    render.add_argument(
+        "--clear",
+        default="0.392,0.584,0.929,1",
+        metavar="R,G,B,A",
+        help="background colour (default XNA's CornflowerBlue)",
+    )
+    render.add_argument(
+        "--keep-alpha",
+        action="store_true",
+        help="keep the alpha the shader wrote (default: opaque, as a screen shows)",
+    )
     render.add_argument("--timings", action="store_true", help="print the time of each stage")
     render.add_argument("-o", "--output", type=Path, required=True, help="PNG file to write")
     render.set_defaults(handler=run_render)
@@ -73,8 +93,9 @@ def _parser() -> argparse.ArgumentParser:
 def _add_effect_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("effect", type=Path, help="the .fx file")
     parser.add_argument("-D", dest="defines", action="append", default=[], metavar="NAME[=VALUE]")
-    parser.add_argument("-I", dest="include_dirs", action="append", default=[], type=Path,
-                        metavar="DIR")  # fmt: skip
+    parser.add_argument(
+        "-I", dest="include_dirs", action="append", default=[], type=Path, metavar="DIR"
+    )
 
 
 def _defines(items: list[str]) -> dict[str, str]:
@@ -83,10 +104,12 @@ def _defines(items: list[str]) -> dict[str, str]:
 
 
 def _compile(args: argparse.Namespace) -> CompiledEffect:
-    compiled = compile_effect(args.effect, defines=_defines(args.defines),
-                              include_dirs=args.include_dirs)  # fmt: skip
+    compiled = compile_effect(
+        args.effect, defines=_defines(args.defines), include_dirs=args.include_dirs
+    )
     for warning in compiled.warnings:
-        print(warning.render(), file=sys.stderr)
+        # One line per warning, as fxc prints them; errors get the source line and caret.
+        print(warning.render(snippet=False), file=sys.stderr)
     return compiled
 
 
@@ -146,7 +169,9 @@ def interface_json(p: PassGLSL) -> dict[str, Any]:
         "attributes": [vars_of(a) for a in i.attributes],
         "varyings": [vars_of(v) for v in i.varyings],
         "outputs": [vars_of(o) for o in i.outputs],
-        "uniforms": [{"name": u.name, "glsl_name": u.glsl_name, "type": str(u.type)} for u in i.uniforms],
+        "uniforms": [
+            {"name": u.name, "glsl_name": u.glsl_name, "type": str(u.type)} for u in i.uniforms
+        ],
         "samplers": [vars_of(s) for s in i.samplers],
         "renames": i.renames,
     }
@@ -182,7 +207,7 @@ def run_render(args: argparse.Namespace) -> int:
     timings["render"] = time.perf_counter() - mark
     for warning in effect.warnings:
         if warning.severity is Severity.WARNING and warning not in compiled.warnings:
-            print(warning.render(), file=sys.stderr)
+            print(warning.render(snippet=False), file=sys.stderr)
     if not args.keep_alpha:
         image[..., 3] = 255
     mark = time.perf_counter()
@@ -287,7 +312,7 @@ def set_default_camera(effect: Any, size: tuple[int, int], explicit: set[str]) -
             parameter.set_value(value)
 
 
-def write_png(path: Path, image: np.ndarray) -> None:  # type: ignore[type-arg]
+def write_png(path: Path, image: npt.NDArray[np.uint8]) -> None:
     """Write an (h, w, 4) uint8 image as PNG, atomically."""
     from PIL import Image
 

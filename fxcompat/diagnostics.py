@@ -109,7 +109,7 @@ class FxError(Exception):
 
 
 class DiagnosticSink:
-    """Collects diagnostics during a stage; `raise_if_errors` turns collected errors into FxError."""
+    """Collects a stage's diagnostics; `raise_if_errors` raises the errors as one FxError."""
 
     def __init__(self) -> None:
         self.items: list[Diagnostic] = []

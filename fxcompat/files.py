@@ -15,7 +15,9 @@ from pathlib import Path
 def write_bytes_atomically(path: str | PathLike[str], data: bytes) -> None:
     """Write `data` to `path` so that readers never see a partial file."""
     target = Path(path)
-    handle, temporary = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
+    handle, temporary = tempfile.mkstemp(
+        dir=target.parent, prefix=f".{target.name}.", suffix=".tmp"
+    )
     try:
         with os.fdopen(handle, "wb") as file:
             file.write(data)

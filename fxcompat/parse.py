@@ -10,20 +10,21 @@ from __future__ import annotations
 import functools
 import re
 from collections.abc import Iterator
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from lark import Lark, Token, Transformer, Tree, v_args
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
 from fxcompat import ast
 from fxcompat.diagnostics import Code, FxError
-from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
     from fxcompat.preprocess import Preprocessed
 from fxcompat.source import LineMap, Span
 
-_DECLARED_TYPE = re.compile(r"\bstruct\s+([A-Za-z_]\w*)|\btypedef\b[^;]*?\b([A-Za-z_]\w*)\s*(?:\[[^;]*\])?\s*;")
+_DECLARED_TYPE = re.compile(
+    r"\bstruct\s+([A-Za-z_]\w*)|\btypedef\b[^;]*?\b([A-Za-z_]\w*)\s*(?:\[[^;]*\])?\s*;"
+)
 
 # Friendlier words for the terminals lark reports as expected.
 _TERMINAL_WORDS = {
@@ -161,7 +162,9 @@ class ToAst(Transformer[Token, Any]):
         return self.line_map.span(meta.line, meta.column, meta.end_line, meta.end_column)
 
     def _token_span(self, token: Token) -> Span:
-        return self.line_map.span(token.line or 1, token.column or 1, token.end_line, token.end_column)
+        return self.line_map.span(
+            token.line or 1, token.column or 1, token.end_line, token.end_column
+        )
 
     # ---- module and declarations
 
@@ -202,9 +205,16 @@ class ToAst(Transformer[Token, Any]):
 
         def make(storage: tuple[str, ...], type_: ast.TypeSpec) -> ast.VarDecl:
             return ast.VarDecl(
-                storage, type_, str(name), dims, semantic, register, annotations or (), init,
+                storage,
+                type_,
+                str(name),
+                dims,
+                semantic,
+                register,
+                annotations or (),
+                init,
                 span=span,
-            )  # fmt: skip
+            )
 
         return make
 
@@ -255,7 +265,9 @@ class ToAst(Transformer[Token, Any]):
     def param(self, meta: Any, items: list[Any]) -> ast.Param:
         modifiers = _tokens(tuple(items), "PARAM_MODIFIER")
         type_, name, dims, semantic, default = items[len(modifiers) :]
-        return ast.Param(modifiers, type_, str(name), dims, semantic, default, span=self._span(meta))
+        return ast.Param(
+            modifiers, type_, str(name), dims, semantic, default, span=self._span(meta)
+        )
 
     # ---- types
 
@@ -284,9 +296,12 @@ class ToAst(Transformer[Token, Any]):
     def technique(self, meta: Any, items: list[Any]) -> ast.Technique:
         keyword, name, annotations, *passes = items
         return ast.Technique(
-            str(keyword).lower(), _opt_str(name), annotations or (), tuple(passes),
+            str(keyword).lower(),
+            _opt_str(name),
+            annotations or (),
+            tuple(passes),
             span=self._span(meta),
-        )  # fmt: skip
+        )
 
     def pass_(self, meta: Any, items: list[Any]) -> ast.Pass:
         _, name, annotations, *states = items
@@ -383,7 +398,7 @@ class ToAst(Transformer[Token, Any]):
         return ast.PostfixOp(str(op), operand, span=self._span(meta))
 
     def cast(self, meta: Any, items: list[Any]) -> ast.Cast:
-        type_, dims, operand = items
+        type_, _array_dims, operand = items  # (float[2])x: array casts are rare; ignored
         return ast.Cast(type_, operand, span=self._span(meta))
 
     def member(self, meta: Any, items: list[Any]) -> ast.Member:

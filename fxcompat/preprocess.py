@@ -698,19 +698,47 @@ _HANDLERS["ifdef"] = _HANDLERS["ifndef"] = _Run._d_if
 _MOD = 2**64
 _HALF = 2**63
 _PRECEDENCE = {
-    "||": 1, "&&": 2, "|": 3, "^": 4, "&": 5, "==": 6, "!=": 6,
-    "<": 7, ">": 7, "<=": 7, ">=": 7, "<<": 8, ">>": 8, "+": 9, "-": 9, "*": 10, "/": 10, "%": 10,
-}  # fmt: skip
+    "||": 1,
+    "&&": 2,
+    "|": 3,
+    "^": 4,
+    "&": 5,
+    "==": 6,
+    "!=": 6,
+    "<": 7,
+    ">": 7,
+    "<=": 7,
+    ">=": 7,
+    "<<": 8,
+    ">>": 8,
+    "+": 9,
+    "-": 9,
+    "*": 10,
+    "/": 10,
+    "%": 10,
+}
 _SIMPLE_OPS: dict[str, Callable[[int, int], int]] = {
-    "||": lambda a, b: int(bool(a) or bool(b)), "&&": lambda a, b: int(bool(a) and bool(b)),
-    "|": operator.or_, "^": operator.xor, "&": operator.and_, "+": operator.add,
-    "-": operator.sub, "*": operator.mul, "==": lambda a, b: int(a == b),
-    "!=": lambda a, b: int(a != b), "<": lambda a, b: int(a < b), ">": lambda a, b: int(a > b),
-    "<=": lambda a, b: int(a <= b), ">=": lambda a, b: int(a >= b),
-}  # fmt: skip
+    "||": lambda a, b: int(bool(a) or bool(b)),
+    "&&": lambda a, b: int(bool(a) and bool(b)),
+    "|": operator.or_,
+    "^": operator.xor,
+    "&": operator.and_,
+    "+": operator.add,
+    "-": operator.sub,
+    "*": operator.mul,
+    "==": lambda a, b: int(a == b),
+    "!=": lambda a, b: int(a != b),
+    "<": lambda a, b: int(a < b),
+    ">": lambda a, b: int(a > b),
+    "<=": lambda a, b: int(a <= b),
+    ">=": lambda a, b: int(a >= b),
+}
 _UNARY: dict[str, Callable[[int], int]] = {
-    "!": lambda a: int(a == 0), "~": operator.invert, "-": operator.neg, "+": operator.pos,
-}  # fmt: skip
+    "!": lambda a: int(a == 0),
+    "~": operator.invert,
+    "-": operator.neg,
+    "+": operator.pos,
+}
 
 
 def _wrap(value: int) -> int:

@@ -64,7 +64,9 @@ class LineMap:
         index = min(max(out_line, 1), len(self.origins)) - 1
         return self.origins[index]
 
-    def span(self, line: int, col: int, end_line: int | None = None, end_col: int | None = None) -> Span:
+    def span(
+        self, line: int, col: int, end_line: int | None = None, end_col: int | None = None
+    ) -> Span:
         """Map a (line, col)-(end_line, end_col) range of the output back to the original file."""
         start = self.origin(line)
         end_line = line if end_line is None else end_line

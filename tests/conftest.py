@@ -65,7 +65,9 @@ def golden(request: pytest.FixtureRequest) -> Any:
             diff = difflib.unified_diff(
                 expected.splitlines(), text.splitlines(), str(path), "generated", lineterm=""
             )
-            pytest.fail("golden mismatch (rerun with --update-golden if intended):\n" + "\n".join(diff))
+            pytest.fail(
+                "golden mismatch (rerun with --update-golden if intended):\n" + "\n".join(diff)
+            )
 
     return compare
 

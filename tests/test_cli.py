@@ -22,8 +22,13 @@ def run(*args: str | Path, cwd: Path = ROOT) -> subprocess.CompletedProcess[str]
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     return subprocess.run(
         [sys.executable, "-m", "fxcompat", *map(str, args)],
-        capture_output=True, text=True, cwd=cwd, env=env, check=False, timeout=120,
-    )  # fmt: skip
+        capture_output=True,
+        text=True,
+        cwd=cwd,
+        env=env,
+        check=False,
+        timeout=120,
+    )
 
 
 def test_translate_prints_both_stages_and_the_adaptations() -> None:
@@ -39,14 +44,25 @@ def test_translate_writes_glsl_interface_and_adaptations(tmp_path: Path) -> None
     result = run("translate", EFFECT, "-o", tmp_path / "glsl")
     assert result.returncode == 0, result.stderr
     names = sorted(p.name for p in (tmp_path / "glsl").iterdir())
-    assert names == ["NormalMapping.Pass0.frag", "NormalMapping.Pass0.vert",
-                     "adaptations.txt", "interface.json"]  # fmt: skip
+    assert names == [
+        "NormalMapping.Pass0.frag",
+        "NormalMapping.Pass0.vert",
+        "adaptations.txt",
+        "interface.json",
+    ]
     interface = json.loads((tmp_path / "glsl" / "interface.json").read_text())
     pass0 = interface["NormalMapping.Pass0"]
     assert [a["semantic"] for a in pass0["attributes"]] == [
-        "POSITION0", "TEXCOORD0", "NORMAL0", "BINORMAL0", "TANGENT0"]  # fmt: skip
+        "POSITION0",
+        "TEXCOORD0",
+        "NORMAL0",
+        "BINORMAL0",
+        "TANGENT0",
+    ]
     assert {s["sampler"]: s["texture"] for s in pass0["samplers"]} == {
-        "ColorMapSampler": "ColorMap", "NormalMapSampler": "NormalMap"}  # fmt: skip
+        "ColorMapSampler": "ColorMap",
+        "NormalMapSampler": "NormalMap",
+    }
 
 
 def test_translate_stage_dump_shows_the_parse_tree() -> None:
@@ -57,10 +73,22 @@ def test_translate_stage_dump_shows_the_parse_tree() -> None:
 
 def test_render_writes_the_png(tmp_path: Path) -> None:
     out = tmp_path / "NormalMap.png"
-    result = run("render", EFFECT, "--model", ROOT / "models" / "sphere.obj",
-                 "--texture", f"ColorMap={TEXTURES / 'brick_color.png'}",
-                 "--texture", f"NormalMap={TEXTURES / 'brick_normal.png'}",
-                 "--set", "AmbientIntensity=0.2", "--size", "96x64", "-o", out)  # fmt: skip
+    result = run(
+        "render",
+        EFFECT,
+        "--model",
+        ROOT / "models" / "sphere.obj",
+        "--texture",
+        f"ColorMap={TEXTURES / 'brick_color.png'}",
+        "--texture",
+        f"NormalMap={TEXTURES / 'brick_normal.png'}",
+        "--set",
+        "AmbientIntensity=0.2",
+        "--size",
+        "96x64",
+        "-o",
+        out,
+    )
     assert result.returncode == 0, result.stderr
     image = np.asarray(Image.open(out))
     assert image.shape == (64, 96, 4)
@@ -95,8 +123,10 @@ def test_syntax_error_is_located_with_caret_and_no_traceback(tmp_path: Path) -> 
 
 def test_undeclared_identifier_is_x3004(tmp_path: Path) -> None:
     bad = tmp_path / "undeclared.fx"
-    bad.write_text("float4 PS() : COLOR0 { return Colour; }\n"
-                   "technique T { pass P { PixelShader = compile ps_2_0 PS(); } }\n")  # fmt: skip
+    bad.write_text(
+        "float4 PS() : COLOR0 { return Colour; }\n"
+        "technique T { pass P { PixelShader = compile ps_2_0 PS(); } }\n"
+    )
     result = run("translate", bad)
     assert result.returncode == 1
     assert f"{bad}(1,31): error X3004: undeclared identifier 'Colour'" in result.stderr
@@ -122,6 +152,8 @@ def test_missing_model_or_texture_is_a_one_line_error(
 
 
 def test_unknown_parameter_in_set_names_it(tmp_path: Path) -> None:
-    result = run("render", EFFECT, "--model", "sphere", "--set", "Ambient=1", "-o", tmp_path / "x.png")
+    result = run(
+        "render", EFFECT, "--model", "sphere", "--set", "Ambient=1", "-o", tmp_path / "x.png"
+    )
     assert result.returncode == 1
     assert "no parameter 'Ambient'" in result.stderr

@@ -50,8 +50,15 @@ def test_parser_builds_every_construct_of_an_effect_file() -> None:
         """
     )
     kinds = [type(d).__name__ for d in m.decls]
-    assert kinds == ["StructDecl", "DeclStmt", "DeclStmt", "DeclStmt", "DeclStmt", "FunctionDecl",
-                     "Technique"]  # fmt: skip
+    assert kinds == [
+        "StructDecl",
+        "DeclStmt",
+        "DeclStmt",
+        "DeclStmt",
+        "DeclStmt",
+        "FunctionDecl",
+        "Technique",
+    ]
     struct = m.decls[0]
     assert isinstance(struct, ast.StructDecl)
     assert struct.fields[1].modifiers == ("nointerpolation",)
@@ -157,7 +164,10 @@ def test_several_errors_are_reported_in_one_run() -> None:
     with pytest.raises(FxError) as info:
         typed("void f() { a = 1; b = 2; float c = d; }")
     assert [d.message for d in info.value.diagnostics] == [
-        "undeclared identifier 'a'", "undeclared identifier 'b'", "undeclared identifier 'd'"]  # fmt: skip
+        "undeclared identifier 'a'",
+        "undeclared identifier 'b'",
+        "undeclared identifier 'd'",
+    ]
 
 
 def test_assigning_a_uniform_is_an_error() -> None:

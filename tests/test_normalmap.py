@@ -28,7 +28,7 @@ def compiled() -> fxcompat.CompiledEffect:
 
 
 def test_function_bodies_are_the_lectures_byte_for_byte() -> None:
-    lecture = (ROOT.parent / "shared" / "lecture" / "bump-mapping-lecture.lt.txt")
+    lecture = ROOT.parent / "shared" / "lecture" / "bump-mapping-lecture.lt.txt"
     if not lecture.exists():
         pytest.skip("the lecture text is not beside this checkout")
     text, slides = EFFECT.read_text(encoding="utf-8"), lecture.read_text(encoding="utf-8")
@@ -275,8 +275,16 @@ def _formula_at(rows: np.ndarray, cols: np.ndarray, effect: Effect) -> np.ndarra
     reflect = 2 * diffuse * np.append(normal, 1.0) - np.append(light, 1.0)
     reflect /= np.linalg.norm(reflect)
     specular = np.clip(view @ reflect[:3], 0.0, 1.0) ** 32
-    p = {n: effect.parameters[n].value for n in ("AmbientColor", "AmbientIntensity",
-         "DiffuseColor", "DiffuseIntensity", "SpecularColor")}  # fmt: skip
+    p = {
+        n: effect.parameters[n].value
+        for n in (
+            "AmbientColor",
+            "AmbientIntensity",
+            "DiffuseColor",
+            "DiffuseIntensity",
+            "SpecularColor",
+        )
+    }
     ambient = color * p["AmbientColor"] * p["AmbientIntensity"]
     diffuse_term = color * p["DiffuseIntensity"] * p["DiffuseColor"] * diffuse
     return np.clip(ambient + diffuse_term + color * p["SpecularColor"] * specular[:, None], 0, 1)

@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
+import importlib
 import time
 from pathlib import Path
 
 import pytest
 
-import importlib
 from fxcompat.diagnostics import Code, Diagnostic, FxError
 from fxcompat.preprocess import Preprocessed, preprocess
 from fxcompat.source import SourceFile

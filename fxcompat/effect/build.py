@@ -62,8 +62,9 @@ def _parameter(typed: TypedModule, decl: ast.VarDecl, t: Type, sink: DiagnosticS
         try:
             default = shape_default(constant_values(decl.init), t)
         except NotConstant as exc:
-            sink.warn(Code.UNSUPPORTED, f"default of {decl.name!r} is not constant: {exc}",
-                      decl.span)  # fmt: skip
+            sink.warn(
+                Code.UNSUPPORTED, f"default of {decl.name!r} is not constant: {exc}", decl.span
+            )
     annotations = {a.name: _annotation_value(a.value) for a in decl.annotations}
     return Parameter(decl.name, t, decl.semantic, annotations, default, decl.span)
 
@@ -91,13 +92,18 @@ def _constant_binary(expr: ast.BinaryOp) -> list[float]:
         left = left * len(right)
     if len(right) == 1:
         right = right * len(left)
-    ops = {
-        "+": lambda a, b: a + b,
-        "-": lambda a, b: a - b,
-        "*": lambda a, b: a * b,
-        "/": lambda a, b: a / b if b else float("inf"),
-    }
-    return [ops[expr.op](a, b) for a, b in zip(left, right, strict=False)]
+    return [_apply(expr.op, a, b) for a, b in zip(left, right, strict=False)]
+
+
+def _apply(op: str, a: float, b: float) -> float:
+    if op == "+":
+        return a + b
+    if op == "-":
+        return a - b
+    if op == "*":
+        return a * b
+    # Division by zero in a default follows IEEE arithmetic, as the GPU's would.
+    return a / b if b else float("nan") if a == 0 else float("inf") if a > 0 else float("-inf")
 
 
 def shape_default(values: list[float], t: Type) -> npt.NDArray[np.float64]:
@@ -197,9 +203,7 @@ def state_value(value: Any) -> str | float:
 def _technique(
     typed: TypedModule, node: ast.Technique, index: int, sink: DiagnosticSink
 ) -> Technique:
-    passes = tuple(
-        _pass(typed, p, index, sink) for index, p in enumerate(node.passes)
-    )
+    passes = tuple(_pass(typed, p, index, sink) for index, p in enumerate(node.passes))
     annotations = {a.name: _annotation_value(a.value) for a in node.annotations}
     name = node.name or f"Technique{index}"
     return Technique(name, passes, annotations, node.span)
@@ -215,8 +219,14 @@ def _pass(typed: TypedModule, node: ast.Pass, index: int, sink: DiagnosticSink) 
         elif isinstance(state.value, ast.CompileShader):
             shaders[stage] = _shader(typed, stage, state.value, sink)
     annotations = {a.name: _annotation_value(a.value) for a in node.annotations}
-    return Pass(node.name or f"P{index}", shaders["vs"], shaders["ps"], tuple(states),
-                annotations, node.span)  # fmt: skip
+    return Pass(
+        node.name or f"P{index}",
+        shaders["vs"],
+        shaders["ps"],
+        tuple(states),
+        annotations,
+        node.span,
+    )
 
 
 def _render_value(value: Any) -> str | float | bool:
@@ -231,8 +241,11 @@ def _shader(
 ) -> ShaderRef:
     profile_stage = node.profile[:2].lower()
     if _PROFILE_STAGE.get(profile_stage) != stage:
-        sink.error(Code.UNKNOWN_ENTRY,
-                   f"profile {node.profile!r} does not compile a {stage.upper()} shader", node.span)  # fmt: skip
+        sink.error(
+            Code.UNKNOWN_ENTRY,
+            f"profile {node.profile!r} does not compile a {stage.upper()} shader",
+            node.span,
+        )
     if typed.function(node.entry) is None:
         sink.error(Code.UNKNOWN_ENTRY, f"entry point {node.entry!r} not found", node.span)
     args = []

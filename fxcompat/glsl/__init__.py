@@ -66,7 +66,9 @@ class Translation:
         return tuple(seen)
 
 
-def translate_effect(model: EffectModel, sink: DiagnosticSink, file_ids: dict[str, int]) -> Translation:
+def translate_effect(
+    model: EffectModel, sink: DiagnosticSink, file_ids: dict[str, int]
+) -> Translation:
     """Translate every pass of `model`; errors and warnings go to `sink`."""
     passes = []
     for technique in model.techniques:
@@ -82,8 +84,11 @@ def translate_pass(
 ) -> PassGLSL | None:
     typed: TypedModule = model.typed
     if p.vertex is None or p.pixel is None:
-        sink.error(Code.UNSUPPORTED,
-                   f"pass {p.name!r} needs both a vertex and a pixel shader on GLSL 330", p.span)  # fmt: skip
+        sink.error(
+            Code.UNSUPPORTED,
+            f"pass {p.name!r} needs both a vertex and a pixel shader on GLSL 330",
+            p.span,
+        )
         return None
     vs_info, ps_info = typed.function(p.vertex.entry), typed.function(p.pixel.entry)
     if vs_info is None or ps_info is None:
@@ -92,8 +97,9 @@ def translate_pass(
     vertex, vs_naming = _stage(model, p.vertex, vs_info, interface, sink, file_ids, None)
     varyings = {v.semantic: v for v in interface.varyings}
     varying_types = _varying_types(vs_info, interface)
-    fragment, ps_naming = _stage(model, p.pixel, ps_info, interface, sink, file_ids,
-                                 (varyings, varying_types))  # fmt: skip
+    fragment, ps_naming = _stage(
+        model, p.pixel, ps_info, interface, sink, file_ids, (varyings, varying_types)
+    )
     interface.renames = {**vs_naming.renames, **ps_naming.renames}
     adaptations = _adaptations(typed, interface, p)
     return PassGLSL(technique, p.name, vertex, fragment, interface, adaptations)
@@ -128,8 +134,14 @@ def _stage(
     functions = [generator.function(f) for f in parts.functions]
     globals_ = [g for s in parts.globals if (g := global_text(s, typed, generator))]
     _record_uniforms(model, parts.globals, naming, interface)
-    wrapper = EntryWrapper(info, naming.functions.get(id(info), info.decl.name), naming.structs,
-                           shader.args, sink, shader.span)  # fmt: skip
+    wrapper = EntryWrapper(
+        info,
+        naming.functions.get(id(info), info.decl.name),
+        naming.structs,
+        shader.args,
+        sink,
+        shader.span,
+    )
     if pixel_inputs is None:
         decls, main = wrapper.vertex_main(interface)
     else:
@@ -159,11 +171,15 @@ def _record_uniforms(model: EffectModel, used: list, naming: Naming, interface: 
 
 def _adaptations(typed: TypedModule, interface: Interface, p: Pass) -> tuple[str, ...]:
     notes = [w.render(snippet=False) for w in typed.warnings]
-    notes += [f"{what} renamed to {new!r} (reserved in GLSL)" for what, new in interface.renames.items()]
+    notes += [
+        f"{what} renamed to {new!r} (reserved in GLSL)" for what, new in interface.renames.items()
+    ]
     notes += list(CONVENTIONS)
     for binding in interface.samplers:
-        notes.append(f"sampler {binding.sampler!r} reads texture parameter {binding.texture!r} "
-                     f"on unit {binding.unit}")  # fmt: skip
+        notes.append(
+            f"sampler {binding.sampler!r} reads texture parameter {binding.texture!r} "
+            f"on unit {binding.unit}"
+        )
     return tuple(notes)
 
 

@@ -309,7 +309,9 @@ def _leaves(init: ast.InitList) -> list[Any]:
 def lower_node(node: Any, typed: TypedModule, naming: Naming) -> Any:
     """The GLSL-level replacement of an HLSL node, or None when it prints as it is."""
     if isinstance(node, ast.Convert):
-        return lower.lower_conversion(node.operand, typed.type_of(node.operand), typed.type_of(node))
+        return lower.lower_conversion(
+            node.operand, typed.type_of(node.operand), typed.type_of(node)
+        )
     if isinstance(node, ast.Cast):
         return lower.lower_cast(node, typed, naming.structs)
     if isinstance(node, ast.Call):

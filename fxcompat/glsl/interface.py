@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 from fxcompat.diagnostics import Code, DiagnosticSink
 from fxcompat.glsl.lower import float_text, glsl_type
 from fxcompat.source import Span
-from fxcompat.typecheck import FunctionInfo, Symbol
+from fxcompat.typecheck import FunctionInfo
 from fxcompat.types import FLOAT, VOID, Kind, Matrix, Scalar, Struct, Type, Vector, component_count
 
 # D3D clip space has z in [0, w]; GL wants [-w, w]. Rendering goes to a framebuffer whose row 0
@@ -154,8 +154,15 @@ def _largest(types: list[Type]) -> Type:
 class EntryWrapper:
     """Builds the in/out declarations and `main()` for one entry point."""
 
-    def __init__(self, info: FunctionInfo, function_name: str, struct_names: dict[str, str],
-                 args: tuple[object, ...], sink: DiagnosticSink, span: Span):  # fmt: skip
+    def __init__(
+        self,
+        info: FunctionInfo,
+        function_name: str,
+        struct_names: dict[str, str],
+        args: tuple[object, ...],
+        sink: DiagnosticSink,
+        span: Span,
+    ):
         self.info = info
         self.function_name = function_name
         self.struct_names = struct_names
@@ -164,111 +171,119 @@ class EntryWrapper:
         self.locals = [f"fx_arg{i}" for i in range(len(info.params))]
         self.compile_args = list(args)
 
-    def _inputs(self) -> list[tuple[Symbol, str, list[_Slot]]]:
+    def _inputs(self) -> list[_Slot]:
+        """Every semantic slot the entry reads (parameters that are not `out`)."""
         out = []
         for param, local in zip(self.info.params, self.locals, strict=True):
             if "out" in param.modifiers and "inout" not in param.modifiers:
                 continue
-            out.append((param, local, _slots(local, param.type, param.semantic)))
+            out += _slots(local, param.type, param.semantic)
         return out
 
     def _outputs(self) -> list[_Slot]:
+        """Every semantic slot the entry writes (its result and `out` parameters)."""
         slots = _slots("fx_result", self.info.return_type, self.info.decl.semantic)
         for param, local in zip(self.info.params, self.locals, strict=True):
             if "out" in param.modifiers or "inout" in param.modifiers:
                 slots += _slots(local, param.type, param.semantic)
         return slots
 
-    def _call(self) -> list[str]:
-        lines = [f"    {glsl_type(p.type, self.struct_names)} {n};"
-                 for p, n in zip(self.info.params, self.locals, strict=True)]  # fmt: skip
-        uniform_params = [
-            (p, n) for p, n in zip(self.info.params, self.locals, strict=True)
-            if "uniform" in p.modifiers
-        ]  # fmt: skip
-        for (param, name), value in zip(uniform_params, self.compile_args, strict=False):
+    def _main(self, fills: list[str], stores: list[str]) -> list[str]:
+        """`main()`: declare the arguments, fill them, call the entry, store the results."""
+        params = list(zip(self.info.params, self.locals, strict=True))
+        lines = [f"    {glsl_type(p.type, self.struct_names)} {n};" for p, n in params]
+        uniforms = [(p, n) for p, n in params if "uniform" in p.modifiers]
+        for (param, name), value in zip(uniforms, self.compile_args, strict=False):
             lines.append(f"    {name} = {_constant(value, param.type)};")
+        lines += [f"    {line}" for line in fills]
         call = f"{self.function_name}({', '.join(self.locals)})"
         if self.info.return_type == VOID:
             lines.append(f"    {call};")
         else:
             ret = glsl_type(self.info.return_type, self.struct_names)
             lines.append(f"    {ret} fx_result = {call};")
-        return lines
+        lines += [f"    {line}" for line in stores]
+        return ["void main()", "{", *lines, "}"]
 
     def vertex_main(self, interface: Interface) -> tuple[list[str], list[str]]:
         """(declarations, main lines) for a vertex shader entry."""
-        by_semantic: dict[str, list[Type]] = {}
         inputs = self._inputs()
-        for _, _, slots in inputs:
-            for slot in slots:
-                by_semantic.setdefault(slot.semantic, []).append(slot.type)
+        types: dict[str, list[Type]] = {}
+        for slot in inputs:
+            types.setdefault(slot.semantic, []).append(slot.type)
+        # Two inputs naming one semantic read one attribute, declared as the larger type.
+        attribute_types = {semantic: _largest(found) for semantic, found in types.items()}
         decls = []
-        for location, (semantic, types) in enumerate(by_semantic.items()):
-            t = _largest(types)
+        for location, (semantic, t) in enumerate(attribute_types.items()):
             name = f"a_{semantic}"
             interface.attributes.append(
                 Attribute(semantic, name, glsl_type(t), component_count(t), location)
             )
             decls.append(f"layout(location = {location}) in {glsl_type(t)} {name};")
-        body = self._call()
-        fills = [f"    {s.access} = {_converted(f'a_{s.semantic}', _largest(by_semantic[s.semantic]), s.type)};"
-                 for _, _, slots in inputs for s in slots]  # fmt: skip
-        body = body[: len(self.locals)] + fills + body[len(self.locals) :]
-        outs = self._vertex_outputs(interface, decls)
-        return decls, ["void main()", "{", *body, *outs, "}"]
+        fills = []
+        for slot in inputs:
+            source = _converted(f"a_{slot.semantic}", attribute_types[slot.semantic], slot.type)
+            fills.append(f"{slot.access} = {source};")
+        stores = self._vertex_outputs(interface, decls)
+        return decls, self._main(fills, stores)
 
     def _vertex_outputs(self, interface: Interface, decls: list[str]) -> list[str]:
         lines = []
         wrote_position = False
         for slot in self._outputs():
             if slot.semantic in _POSITION_SEMANTICS:
-                lines.append(f"    vec4 fx_position = {_converted(slot.access, slot.type, FLOAT4)};")
-                lines.append(f"    gl_Position = {POSITION_FIXUP};")
+                lines.append(f"vec4 fx_position = {_converted(slot.access, slot.type, FLOAT4)};")
+                lines.append(f"gl_Position = {POSITION_FIXUP};")
                 wrote_position = True
                 continue
             name = f"v_{slot.semantic}"
-            flat = "flat " if slot.flat or _is_integer(slot.type) else ""
-            decls.append(f"{flat}out {glsl_type(slot.type)} {name};")
-            interface.varyings.append(Varying(slot.semantic, name, glsl_type(slot.type), bool(flat)))
-            lines.append(f"    {name} = {slot.access};")
+            flat = slot.flat or _is_integer(slot.type)
+            decls.append(f"{'flat ' if flat else ''}out {glsl_type(slot.type)} {name};")
+            interface.varyings.append(Varying(slot.semantic, name, glsl_type(slot.type), flat))
+            lines.append(f"{name} = {slot.access};")
         if not wrote_position:
-            self.sink.error(Code.BAD_SEMANTIC,
-                            f"vertex shader {self.info.decl.name!r} writes no POSITION output",
-                            self.span)  # fmt: skip
+            message = f"vertex shader {self.info.decl.name!r} writes no POSITION output"
+            self.sink.error(Code.BAD_SEMANTIC, message, self.span)
         return lines
 
-    def pixel_main(self, interface: Interface, varyings: dict[str, Varying],
-                   varying_types: dict[str, Type]) -> tuple[list[str], list[str]]:  # fmt: skip
+    def pixel_main(
+        self, interface: Interface, varyings: dict[str, Varying], varying_types: dict[str, Type]
+    ) -> tuple[list[str], list[str]]:
         """(declarations, main lines) for a pixel shader entry reading the VS varyings."""
         decls: list[str] = []
-        fills = []
         declared: set[str] = set()
-        for _, _, slots in self._inputs():
-            for slot in slots:
-                fills.append(f"    {slot.access} = {self._pixel_input(slot, varyings, varying_types, decls, declared)};")
-        body = self._call()
-        body = body[: len(self.locals)] + fills + body[len(self.locals) :]
-        outs = []
-        for slot in self._outputs():
-            semantic = output_semantic(slot.semantic)
-            if semantic == "DEPTH0":
-                outs.append(f"    gl_FragDepth = {_converted(slot.access, slot.type, FLOAT)};")
-                continue
-            if not semantic.startswith("COLOR"):
-                self.sink.error(Code.BAD_SEMANTIC,
-                                f"pixel shader output semantic {slot.semantic!r} is not a colour or depth",
-                                self.span)  # fmt: skip
-                continue
-            location = int(semantic[len("COLOR") :])
-            name = f"o_{semantic}"
-            decls.append(f"layout(location = {location}) out vec4 {name};")
-            interface.outputs.append(FragmentOutput(semantic, name, location))
-            outs.append(f"    {name} = {_converted(slot.access, slot.type, FLOAT4)};")
-        return decls, ["void main()", "{", *body, *outs, "}"]
+        fills = []
+        for slot in self._inputs():
+            source = self._pixel_input(slot, varyings, varying_types)
+            if slot.semantic in varyings and slot.semantic not in declared:
+                declared.add(slot.semantic)
+                varying = varyings[slot.semantic]
+                decls.append(
+                    f"{'flat ' if varying.flat else ''}in {varying.glsl_type} {varying.name};"
+                )
+            fills.append(f"{slot.access} = {source};")
+        stores = [
+            line for slot in self._outputs() if (line := self._pixel_output(slot, interface, decls))
+        ]
+        return decls, self._main(fills, stores)
 
-    def _pixel_input(self, slot: _Slot, varyings: dict[str, Varying], varying_types: dict[str, Type],
-                     decls: list[str], declared: set[str]) -> str:  # fmt: skip
+    def _pixel_output(self, slot: _Slot, interface: Interface, decls: list[str]) -> str | None:
+        semantic = output_semantic(slot.semantic)
+        if semantic == "DEPTH0":
+            return f"gl_FragDepth = {_converted(slot.access, slot.type, FLOAT)};"
+        if not semantic.startswith("COLOR"):
+            message = f"pixel shader output semantic {slot.semantic!r} is not a colour or depth"
+            self.sink.error(Code.BAD_SEMANTIC, message, self.span)
+            return None
+        location = int(semantic[len("COLOR") :])
+        name = f"o_{semantic}"
+        decls.append(f"layout(location = {location}) out vec4 {name};")
+        interface.outputs.append(FragmentOutput(semantic, name, location))
+        return f"{name} = {_converted(slot.access, slot.type, FLOAT4)};"
+
+    def _pixel_input(
+        self, slot: _Slot, varyings: dict[str, Varying], varying_types: dict[str, Type]
+    ) -> str:
         if slot.semantic in _POSITION_SEMANTICS or slot.semantic == "VPOS0":
             # D3D pixel coordinates: row 0 is the top row, which our flipped framebuffer keeps.
             position = "vec4(gl_FragCoord.xy, gl_FragCoord.z, 1.0 / gl_FragCoord.w)"
@@ -277,21 +292,19 @@ class EntryWrapper:
             return _converted("(gl_FrontFacing ? 1.0 : -1.0)", FLOAT, slot.type)
         varying = varyings.get(slot.semantic)
         if varying is None:
-            self.sink.warn(Code.BAD_SEMANTIC,
-                           f"pixel shader reads {slot.semantic} but the vertex shader does not write it; it reads as 0",
-                           self.span)  # fmt: skip
+            message = (
+                f"pixel shader reads {slot.semantic} but the vertex shader does not write it; "
+                "it reads as 0"
+            )
+            self.sink.warn(Code.BAD_SEMANTIC, message, self.span)
             return f"{glsl_type(slot.type)}(0)"
-        if varying.name not in declared:
-            declared.add(varying.name)
-            flat = "flat " if varying.flat else ""
-            decls.append(f"{flat}in {varying.glsl_type} {varying.name};")
         return _converted(varying.name, varying_types[slot.semantic], slot.type)
 
 
 def _constant(value: object, t: Type) -> str:
     values = value if isinstance(value, tuple) else (value,)
     kind_float = isinstance(t, Scalar | Vector | Matrix) and t.kind.is_float
-    parts = [float_text(float(v)) if kind_float else str(int(v)) for v in values]  # type: ignore[call-overload]
+    parts = [float_text(float(v)) if kind_float else str(int(v)) for v in values]
     if len(parts) == 1:
         return parts[0] if not isinstance(t, Vector | Matrix) else f"{glsl_type(t)}({parts[0]})"
     return f"{glsl_type(t)}({', '.join(parts)})"
@@ -299,4 +312,3 @@ def _constant(value: object, t: Type) -> str:
 
 def _is_integer(t: Type) -> bool:
     return isinstance(t, Scalar | Vector) and not t.kind.is_float
-

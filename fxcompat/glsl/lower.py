@@ -99,8 +99,14 @@ _SCALAR_GLSL = {
     Kind.DOUBLE: "float",
 }
 _VECTOR_PREFIX = {Kind.BOOL: "b", Kind.INT: "i", Kind.UINT: "u"}
-_SAMPLER_GLSL = {"": "sampler2D", "1D": "sampler1D", "2D": "sampler2D", "3D": "sampler3D",
-                 "CUBE": "samplerCube", "STATE": "sampler2D"}  # fmt: skip
+_SAMPLER_GLSL = {
+    "": "sampler2D",
+    "1D": "sampler1D",
+    "2D": "sampler2D",
+    "3D": "sampler3D",
+    "CUBE": "samplerCube",
+    "STATE": "sampler2D",
+}
 
 
 def glsl_type(t: Type, struct_names: dict[str, str] | None = None) -> str:
@@ -142,14 +148,14 @@ def float_text(value: float) -> str:
 def zero_of(t: Type, struct_names: dict[str, str] | None = None, value: str = "0.0") -> Any:
     """A GLSL expression filling every component of `t` with `value` (`(T)0` in HLSL)."""
     if isinstance(t, Struct):
-        return GlslCall(glsl_type(t, struct_names), tuple(zero_of(f.type, struct_names, value)
-                                                          for f in t.fields))  # fmt: skip
+        fields = tuple(zero_of(f.type, struct_names, value) for f in t.fields)
+        return GlslCall(glsl_type(t, struct_names), fields)
     if isinstance(t, Array):
         element = zero_of(t.element, struct_names, value)
         return GlslCall(glsl_type(t, struct_names) + "[]", (element,) * t.length)
-    scalar = GlslCall(_SCALAR_GLSL[t.kind], (GlslLiteral(value),)) if is_numeric(t) else None
-    assert isinstance(t, Scalar | Vector | Matrix) and scalar is not None
-    return splat(scalar, t)
+    if not isinstance(t, Scalar | Vector | Matrix):
+        raise TypeError(f"no zero value for {t}")
+    return splat(GlslCall(_SCALAR_GLSL[t.kind], (GlslLiteral(value),)), t)
 
 
 # ---- conversions -----------------------------------------------------------------------------
@@ -179,7 +185,9 @@ def lower_conversion(expr: Any, src: Type, dst: Type) -> Any:
     if _is_scalar(src):
         return splat(expr, dst) if not _is_scalar(dst) else _kind_cast(expr, src, dst)
     if _is_scalar(dst):
-        first = GlslIndex(GlslIndex(expr, 0), 0) if isinstance(src, Matrix) else GlslSwizzle(expr, "x")
+        first = (
+            GlslIndex(GlslIndex(expr, 0), 0) if isinstance(src, Matrix) else GlslSwizzle(expr, "x")
+        )
         return _kind_cast(first, Scalar(src.kind), dst)
     if isinstance(src, Vector) and isinstance(dst, Vector):
         narrowed = expr if src.size == dst.size else GlslSwizzle(expr, "xyzw"[: dst.size])
@@ -191,7 +199,7 @@ def _is_scalar(t: Type) -> bool:
     return isinstance(t, Scalar) or (isinstance(t, Vector) and t.size == 1)
 
 
-def _kind_cast(expr: Any, src: Scalar | Vector, dst: Scalar | Vector) -> Any:
+def _kind_cast(expr: Any, src: Scalar | Vector | Matrix, dst: Scalar | Vector | Matrix) -> Any:
     if glsl_type(src) == glsl_type(dst):
         return expr
     return GlslCall(glsl_type(dst), (expr,))

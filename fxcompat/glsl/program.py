@@ -26,8 +26,10 @@ def _helper_saturate(t: str) -> str:
     # D3D10+ saturate maps NaN to 0; GLSL clamp leaves NaN undefined, so compare explicitly.
     zero, one = f"{t}(0.0)", f"{t}(1.0)"
     if t == "float":
-        return f"float fx_saturate(float x) {{ return x > 0.0 ? min(x, 1.0) : 0.0; }}"
-    return f"{t} fx_saturate({t} x) {{ return mix({zero}, min(x, {one}), greaterThan(x, {zero})); }}"
+        return "float fx_saturate(float x) { return x > 0.0 ? min(x, 1.0) : 0.0; }"
+    return (
+        f"{t} fx_saturate({t} x) {{ return mix({zero}, min(x, {one}), greaterThan(x, {zero})); }}"
+    )
 
 
 def _helper_fmod(t: str) -> str:

@@ -22,7 +22,8 @@ def create_context() -> Any:
     except ImportError as exc:  # pragma: no cover - moderngl is a dependency
         raise FxError.at(Code.DRIVER, f"moderngl is not installed ({exc})") from None
     try:
-        ctx = moderngl.create_standalone_context(require=REQUIRED_VERSION, backend="egl")
+        options: dict[str, Any] = {"require": REQUIRED_VERSION, "backend": "egl"}
+        ctx = moderngl.create_standalone_context(**options)
     except Exception as exc:  # the EGL loader raises plain Exceptions with the driver's text
         raise FxError.at(
             Code.DRIVER,

@@ -59,7 +59,9 @@ class EffectParameter:
             raise FxError.at(Code.PARAMETER, f"{self.name!r} is a sampler; set its texture instead")
         if isinstance(t, Texture):
             if value is not None and not isinstance(value, TextureData):
-                raise FxError.at(Code.PARAMETER, f"{self.name!r} expects a texture, not {type(value).__name__}")
+                raise FxError.at(
+                    Code.PARAMETER, f"{self.name!r} expects a texture, not {type(value).__name__}"
+                )
             self._value = value
         else:
             self._value = self._checked_array(value)
@@ -70,8 +72,9 @@ class EffectParameter:
         try:
             array = np.asarray(value, dtype=np.float64)
         except (TypeError, ValueError):
-            raise FxError.at(Code.PARAMETER,
-                             f"{self.name!r} expects a {self.type} value, not {value!r}") from None  # fmt: skip
+            raise FxError.at(
+                Code.PARAMETER, f"{self.name!r} expects a {self.type} value, not {value!r}"
+            ) from None
         if array.size == 1 and shape == ():
             array = array.reshape(())
         if array.shape != shape:
@@ -96,8 +99,9 @@ class EffectParameterCollection:
             return self._by_name[name]
         except KeyError:
             known = ", ".join(sorted(self._by_name)) or "none"
-            raise FxError.at(Code.PARAMETER,
-                             f"the effect has no parameter {name!r} (it has: {known})") from None  # fmt: skip
+            raise FxError.at(
+                Code.PARAMETER, f"the effect has no parameter {name!r} (it has: {known})"
+            ) from None
 
     def __contains__(self, name: object) -> bool:
         return name in self._by_name
@@ -146,7 +150,9 @@ class EffectPass:
         program = self.program
         for uniform in self.glsl.interface.uniforms:
             if uniform.glsl_name in program:
-                program[uniform.glsl_name].write(_uniform_bytes(self.effect.parameters[uniform.name]))
+                program[uniform.glsl_name].write(
+                    _uniform_bytes(self.effect.parameters[uniform.name])
+                )
         for binding in self.glsl.interface.samplers:
             if binding.glsl_name in program:
                 program[binding.glsl_name].value = binding.unit
@@ -238,8 +244,10 @@ class Effect:
         self._textures: dict[str, tuple[int, Any]] = {}
 
     def _technique(self, technique: Any) -> EffectTechnique:
-        passes = [EffectPass(self, p, self.compiled.translation.pass_(technique.name, p.name))
-                  for p in technique.passes]  # fmt: skip
+        passes = [
+            EffectPass(self, p, self.compiled.translation.pass_(technique.name, p.name))
+            for p in technique.passes
+        ]
         return EffectTechnique(technique.name, passes, technique.annotations)
 
     @property

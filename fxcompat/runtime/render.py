@@ -32,7 +32,9 @@ class RenderTarget:
         self.size = (width, height)
         self.color = ctx.renderbuffer((width, height), 4)
         self.depth = ctx.depth_renderbuffer((width, height))
-        self.framebuffer = ctx.framebuffer(color_attachments=[self.color], depth_attachment=self.depth)
+        self.framebuffer = ctx.framebuffer(
+            color_attachments=[self.color], depth_attachment=self.depth
+        )
 
     def clear(self, color: tuple[float, float, float, float]) -> None:
         self.framebuffer.use()

@@ -44,9 +44,23 @@ _BLEND_FACTORS = {
     "invdestcolor": 0x0307,
     "srcalphasat": 0x0308,
 }
-_BLEND_OPS = {"add": 0x8006, "subtract": 0x800A, "revsubtract": 0x800B, "min": 0x8007, "max": 0x8008}
-MODELLED = {"cullmode", "zenable", "zwriteenable", "zfunc", "alphablendenable", "srcblend",
-            "destblend", "blendop"}  # fmt: skip
+_BLEND_OPS = {
+    "add": 0x8006,
+    "subtract": 0x800A,
+    "revsubtract": 0x800B,
+    "min": 0x8007,
+    "max": 0x8008,
+}
+MODELLED = {
+    "cullmode",
+    "zenable",
+    "zwriteenable",
+    "zfunc",
+    "alphablendenable",
+    "srcblend",
+    "destblend",
+    "blendop",
+}
 
 
 @dataclass(frozen=True, slots=True)
@@ -66,14 +80,19 @@ def resolve_pass_states(p: Pass, sink: DiagnosticSink) -> PassStates:
     values = {s.name.lower(): s.value for s in p.states}
     for state in p.states:
         if state.name.lower() not in MODELLED:
-            sink.warn(Code.UNSUPPORTED, f"render state {state.name!r} is not applied yet", state.span)
+            sink.warn(
+                Code.UNSUPPORTED, f"render state {state.name!r} is not applied yet", state.span
+            )
     return PassStates(
         cull=_cull(values.get("cullmode", "ccw")),
         depth_test=_flag(values.get("zenable", True)),
         depth_write=_flag(values.get("zwriteenable", True)),
         depth_func=_DEPTH_FUNCS.get(str(values.get("zfunc", "lessequal")), "<="),
         blend=_flag(values.get("alphablendenable", False)),
-        blend_func=(_factor(values.get("srcblend", "one")), _factor(values.get("destblend", "zero"))),
+        blend_func=(
+            _factor(values.get("srcblend", "one")),
+            _factor(values.get("destblend", "zero")),
+        ),
         blend_op=_BLEND_OPS.get(str(values.get("blendop", "add")), 0x8006),
     )
 
@@ -153,8 +172,12 @@ def resolve_sampler(state: SamplerState | None) -> SamplerSettings:
     mip_f = "none" if mip_f == "none" else _filter(mip_f)
     address = [_address(fields.get(f"Address{axis}", "wrap"), state, axis) for axis in "UV"]
     border = _border(fields.get("BorderColor")) if "border" in address else None
-    anisotropy = float(fields.get("MaxAnisotropy", 1.0)) if "anisotropic" in (
-        str(fields.get("MinFilter", "")).lower(), str(fields.get("MagFilter", "")).lower()) else 1.0
+    anisotropy = (
+        float(fields.get("MaxAnisotropy", 1.0))
+        if "anisotropic"
+        in (str(fields.get("MinFilter", "")).lower(), str(fields.get("MagFilter", "")).lower())
+        else 1.0
+    )
     return SamplerSettings(
         min_filter=_MIN_FILTERS[(min_f, mip_f)],
         mag_filter=GL_NEAREST if mag_f == "point" else GL_LINEAR,
@@ -176,8 +199,11 @@ def _address(value: Any, state: SamplerState | None, axis: str) -> str:
     if name in ("wrap", "clamp", "border"):
         return name
     span = state.span if state else None
-    raise FxError.at(Code.UNSUPPORTED,
-                     f"Address{axis} = {name} is not supported yet (use Wrap, Clamp or Border)", span)  # fmt: skip
+    raise FxError.at(
+        Code.UNSUPPORTED,
+        f"Address{axis} = {name} is not supported yet (use Wrap, Clamp or Border)",
+        span,
+    )
 
 
 def _border(value: Any) -> tuple[float, float, float, float]:

@@ -29,7 +29,9 @@ def create_look_at(eye: npt.ArrayLike, target: npt.ArrayLike, up: npt.ArrayLike)
     return m
 
 
-def create_perspective_field_of_view(fov_y: float, aspect: float, near: float, far: float) -> Matrix:
+def create_perspective_field_of_view(
+    fov_y: float, aspect: float, near: float, far: float
+) -> Matrix:
     """`Matrix.CreatePerspectiveFieldOfView` (radians): right-handed, depth 0 at near, 1 at far."""
     if not (0 < fov_y < np.pi and aspect > 0 and 0 < near < far):
         raise ValueError("need 0 < fov < pi, aspect > 0 and 0 < near < far")

@@ -133,7 +133,11 @@ def match_mul(args: Sequence[Type]) -> Match:
     if not (is_numeric(a) and is_numeric(b)):
         raise NoMatch(f"cannot multiply '{a}' by '{b}'")
     assert isinstance(a, Scalar | Vector | Matrix) and isinstance(b, Scalar | Vector | Matrix)
-    kind = max(a.kind, b.kind, Kind.FLOAT) if a.kind.is_float or b.kind.is_float else max(a.kind, b.kind)
+    kind = (
+        max(a.kind, b.kind, Kind.FLOAT)
+        if a.kind.is_float or b.kind.is_float
+        else max(a.kind, b.kind)
+    )
     if isinstance(a, Scalar) or isinstance(b, Scalar):
         shaped = b if isinstance(a, Scalar) else a
         return Match((with_kind(a, kind), with_kind(b, kind)), with_kind(shaped, kind))

@@ -197,8 +197,9 @@ class Checker:
         params = []
         for p in decl.params:
             t = self.with_dims(self.resolve_type(p.type), p.array_dims)
-            symbol = Symbol(p.name, SymbolKind.PARAM, t, p.span, semantic=p.semantic,
-                            modifiers=p.modifiers)  # fmt: skip
+            symbol = Symbol(
+                p.name, SymbolKind.PARAM, t, p.span, semantic=p.semantic, modifiers=p.modifiers
+            )
             if scope.declare(symbol) is not None:
                 self.sink.error(Code.REDEFINITION, f"redefinition of parameter {p.name!r}", p.span)
             params.append(symbol)
@@ -302,8 +303,9 @@ class Checker:
             self.scope = self.globals
         method = getattr(self, "expr_" + type(expr).__name__, None)
         if method is None:
-            self.sink.error(Code.UNSUPPORTED, f"unsupported expression {type(expr).__name__}",
-                            expr.span)  # fmt: skip
+            self.sink.error(
+                Code.UNSUPPORTED, f"unsupported expression {type(expr).__name__}", expr.span
+            )
             return expr, ERROR
         new, t = method(expr)
         return self.typed(new, t), t
@@ -346,8 +348,11 @@ class Checker:
             return dataclasses.replace(expr, left=left, right=right), ERROR
         common = unify(lt, rt)
         if common is None:
-            self.sink.error(Code.TYPE_MISMATCH,
-                            f"operator {expr.op!r} cannot combine '{lt}' and '{rt}'", expr.span)  # fmt: skip
+            self.sink.error(
+                Code.TYPE_MISMATCH,
+                f"operator {expr.op!r} cannot combine '{lt}' and '{rt}'",
+                expr.span,
+            )
             return dataclasses.replace(expr, left=left, right=right), ERROR
         operand_type, _ = common
         if expr.op in _LOGICAL:
@@ -427,13 +432,14 @@ class Checker:
         if isinstance(t, Struct):
             member = t.field(expr.name)
             if member is None:
-                self.sink.error(Code.UNDECLARED,
-                                f"'{t}' has no member {expr.name!r}", expr.span)  # fmt: skip
+                self.sink.error(Code.UNDECLARED, f"'{t}' has no member {expr.name!r}", expr.span)
                 return new, ERROR
             return new, member.type
         result = _swizzle_type(t, expr.name)
         if result is None:
-            self.sink.error(Code.BAD_SWIZZLE, f"invalid subscript {expr.name!r} on '{t}'", expr.span)
+            self.sink.error(
+                Code.BAD_SWIZZLE, f"invalid subscript {expr.name!r} on '{t}'", expr.span
+            )
             return new, ERROR
         return new, result
 
@@ -471,8 +477,11 @@ class Checker:
         if expr.callee in INTRINSICS:
             return self.intrinsic_call(expr, INTRINSICS[expr.callee], args, types)
         if expr.callee in UNSUPPORTED:
-            self.sink.error(Code.UNSUPPORTED,
-                            f"intrinsic {expr.callee!r} is not supported on GLSL 330", expr.span)  # fmt: skip
+            self.sink.error(
+                Code.UNSUPPORTED,
+                f"intrinsic {expr.callee!r} is not supported on GLSL 330",
+                expr.span,
+            )
         else:
             self.sink.error(Code.UNDECLARED, f"undeclared identifier {expr.callee!r}", expr.span)
         return dataclasses.replace(expr, args=tuple(args)), ERROR
@@ -486,7 +495,9 @@ class Checker:
             self.sink.error(Code.NO_MATCHING_OVERLOAD, f"{intrinsic.name}: {exc}", expr.span)
             return dataclasses.replace(expr, args=tuple(args)), ERROR
         what = f"argument of {intrinsic.name!r}"
-        args = [self.convert(a, t, p, what) for a, t, p in zip(args, types, match.params, strict=True)]
+        args = [
+            self.convert(a, t, p, what) for a, t, p in zip(args, types, match.params, strict=True)
+        ]
         new = dataclasses.replace(expr, args=tuple(args))
         self.calls[id(new)] = IntrinsicCall(intrinsic, match)
         return new, match.result
@@ -500,12 +511,18 @@ class Checker:
         best = rank_user_overloads(candidates, types)
         if best is None:
             spelled = ", ".join(str(t) for t in types)
-            self.sink.error(Code.NO_MATCHING_OVERLOAD,
-                            f"no overload of {expr.callee!r} takes ({spelled})", expr.span)  # fmt: skip
+            self.sink.error(
+                Code.NO_MATCHING_OVERLOAD,
+                f"no overload of {expr.callee!r} takes ({spelled})",
+                expr.span,
+            )
             return dataclasses.replace(expr, args=tuple(args)), ERROR
         info = overloads[best]
         what = f"argument of {expr.callee!r}"
-        args = [self.convert(a, t, p.type, what) for a, t, p in zip(args, types, info.params, strict=False)]
+        args = [
+            self.convert(a, t, p.type, what)
+            for a, t, p in zip(args, types, info.params, strict=False)
+        ]
         new = dataclasses.replace(expr, args=tuple(args))
         self.calls[id(new)] = UserCall(info)
         return new, info.return_type

@@ -99,9 +99,7 @@ _ENTRIES = [
     _one("texCUBE", "samplerCUBE float3", "float4", "texture({0}, {1})", stages=("ps",)),
     _one("tex2Dlod", "sampler2D float4", "float4", "textureLod({0}, {1}.xy, {1}.w)"),
     _one("texCUBElod", "samplerCUBE float4", "float4", "textureLod({0}, {1}.xyz, {1}.w)"),
-    _one(
-        "tex2Dbias", "sampler2D float4", "float4", "texture({0}, {1}.xy, {1}.w)", stages=("ps",)
-    ),
+    _one("tex2Dbias", "sampler2D float4", "float4", "texture({0}, {1}.xy, {1}.w)", stages=("ps",)),
     _one("tex2Dproj", "sampler2D float4", "float4", "textureProj({0}, {1})", stages=("ps",)),
     _one(
         "tex2Dgrad",
