@@ -27,6 +27,7 @@ from fxcompat.content.tangents import (
     tangent_frames,
 )
 from fxcompat.diagnostics import Code, DiagnosticSink, FxError
+from fxcompat.semantics import normalize_semantic
 
 F32 = NDArray[np.float32]
 I32 = NDArray[np.int32]
@@ -272,12 +273,6 @@ def _require_finite(values: F32, what: str, shown: str) -> None:
 
 # Only index 0 exists: MeshData holds one UV set and one colour set, as the lecture's models do.
 SUPPORTED_SEMANTICS = ("POSITION0", "NORMAL0", "TANGENT0", "BINORMAL0", "TEXCOORD0", "COLOR0")
-
-
-def normalize_semantic(semantic: str) -> str:
-    """Upper-case `semantic` and give it the index 0 if it has none ('Normal' -> 'NORMAL0')."""
-    name = semantic.strip().upper()
-    return name if name[-1:].isdigit() else f"{name}0"
 
 
 class _ChannelBuilder:

@@ -11,11 +11,11 @@ The VS output position goes through the one D3D -> GL clip-space fix-up (`POSITI
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass, field
 
 from fxcompat.diagnostics import Code, DiagnosticSink
 from fxcompat.glsl.lower import float_text, glsl_type
+from fxcompat.semantics import normalize_semantic
 from fxcompat.source import Span
 from fxcompat.typecheck import FunctionInfo
 from fxcompat.types import FLOAT, VOID, Kind, Matrix, Scalar, Struct, Type, Vector, component_count
@@ -28,16 +28,6 @@ POSITION_FIXUP = (
 
 FLOAT4 = Vector(Kind.FLOAT, 4)
 _POSITION_SEMANTICS = {"POSITION0", "SV_POSITION0"}
-_DEFAULT_INDEX = re.compile(r"^([A-Z_]+?)(\d*)$")
-
-
-def normalize_semantic(semantic: str) -> str:
-    """`NORMAL` -> `NORMAL0`, `sv_target` -> `SV_TARGET0`, `COLOR1` unchanged."""
-    match = _DEFAULT_INDEX.match(semantic.upper())
-    if not match:
-        return semantic.upper()
-    name, index = match.groups()
-    return f"{name}{index or 0}"
 
 
 def output_semantic(semantic: str) -> str:

@@ -1,0 +1,133 @@
+"""The GL runtime: sampler states honoured, mip levels uploaded, parameters, driver errors."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+
+import fxcompat
+from fxcompat.content import MeshData, TextureData
+from fxcompat.diagnostics import Code
+from fxcompat.runtime import render_effect, xna
+
+TEXTURED_FX = """\
+float4x4 WorldViewProjection;
+texture2D Tex;
+sampler2D TexSampler = sampler_state
+{
+    Texture = <Tex>;
+    MinFilter = %(min)s;
+    MagFilter = %(mag)s;
+    MipFilter = %(mip)s;
+    AddressU = %(address)s;
+    AddressV = %(address)s;
+};
+struct VSOut { float4 Position : POSITION0; float2 UV : TEXCOORD0; };
+VSOut VS(float4 position : POSITION0, float2 uv : TEXCOORD0)
+{
+    VSOut o;
+    o.Position = mul(position, WorldViewProjection);
+    o.UV = uv * %(repeat)s;
+    return o;
+}
+float4 PS(VSOut input) : COLOR0 { return tex2D(TexSampler, input.UV); }
+technique Textured { pass P0 { VertexShader = compile vs_2_0 VS(); PixelShader = compile ps_2_0 PS(); } }
+"""
+
+
+def textured_effect(ctx: Any, tmp_path: Path, **states: str) -> fxcompat.Effect:
+    settings = {"min": "linear", "mag": "linear", "mip": "linear", "address": "wrap", "repeat": "1"}
+    settings.update(states)
+    path = tmp_path / "textured.fx"
+    path.write_text(TEXTURED_FX % settings)
+    effect = fxcompat.load_effect(path, ctx=ctx)
+    effect.parameters["WorldViewProjection"].set_value(np.eye(4))
+    return effect
+
+
+def screen_quad() -> MeshData:
+    """Clip-space quad covering the target, clockwise front, UV (0,0) at the top-left."""
+    positions = [(-1, -1, 0.5), (1, -1, 0.5), (1, 1, 0.5), (-1, 1, 0.5)]
+    uvs = [(0, 1), (1, 1), (1, 0), (0, 0)]
+    return MeshData(positions, [(3, 2, 1), (3, 1, 0)], uvs=uvs, name="quad")
+
+
+def checker(size: int) -> np.ndarray:
+    cells = (np.add.outer(np.arange(size), np.arange(size)) % 2).astype(np.uint8) * 255
+    return np.dstack([cells, cells, cells, np.full_like(cells, 255)])
+
+
+def test_image_row_zero_is_the_top_row_and_uv_origin_top_left(ctx: Any, tmp_path: Path) -> None:
+    texels = np.zeros((2, 2, 4), np.uint8)
+    texels[0, 0] = (255, 0, 0, 255)  # top-left red
+    texels[1, 1] = (0, 0, 255, 255)  # bottom-right blue
+    effect = textured_effect(ctx, tmp_path, min="point", mag="point", mip="none")
+    effect.parameters["Tex"].set_value(TextureData((texels,)))
+    image = render_effect(effect, screen_quad(), (8, 8))
+    assert tuple(image[0, 0]) == (255, 0, 0, 255)
+    assert tuple(image[7, 7]) == (0, 0, 255, 255)
+
+
+def test_mag_filter_point_keeps_texels_linear_blends_them(ctx: Any, tmp_path: Path) -> None:
+    quad = screen_quad()
+    results = {}
+    for mag in ("point", "linear"):
+        effect = textured_effect(ctx, tmp_path, mag=mag, mip="none")
+        effect.parameters["Tex"].set_value(TextureData((checker(4),)))
+        results[mag] = render_effect(effect, quad, (64, 64))[..., 0]
+    assert set(np.unique(results["point"])) == {0, 255}
+    assert 0 < np.mean((results["linear"] > 10) & (results["linear"] < 245))
+
+
+def test_mip_filter_samples_the_uploaded_levels(ctx: Any, tmp_path: Path) -> None:
+    # Each level a different colour: minified 16x, the quad must show level 4 (blue).
+    colours = [(255, 0, 0), (0, 255, 0), (255, 255, 0), (255, 0, 255), (0, 0, 255), (0, 255, 255)]
+    levels = tuple(
+        np.full((32 >> i, 32 >> i, 4), (*c, 255), np.uint8) for i, c in enumerate(colours)
+    )
+    effect = textured_effect(ctx, tmp_path, mip="point", repeat="16")
+    effect.parameters["Tex"].set_value(TextureData(levels))
+    image = render_effect(effect, screen_quad(), (32, 32))
+    assert tuple(image[16, 16, :3]) == (0, 0, 255)
+    no_mips = textured_effect(ctx, tmp_path, mip="none", repeat="16")
+    no_mips.parameters["Tex"].set_value(TextureData(levels))
+    assert tuple(render_effect(no_mips, screen_quad(), (32, 32))[16, 16, :3]) == (255, 0, 0)
+
+
+def test_address_clamp_stretches_the_edge_texel(ctx: Any, tmp_path: Path) -> None:
+    texels = np.zeros((2, 2, 4), np.uint8)
+    texels[:, 1] = (255, 255, 255, 255)  # right column white
+    images = {}
+    for address in ("wrap", "clamp"):
+        effect = textured_effect(ctx, tmp_path, address=address, repeat="2", mag="point", mip="none")
+        effect.parameters["Tex"].set_value(TextureData((texels,)))
+        images[address] = render_effect(effect, screen_quad(), (16, 16))[..., 0]
+    assert images["wrap"][8, 9] == 0  # u just past 1: wraps back to the black column
+    assert images["clamp"][8, 9] == 255  # clamped to the white edge
+
+
+def test_unsupported_address_mode_names_itself(ctx: Any, tmp_path: Path) -> None:
+    effect = textured_effect(ctx, tmp_path, address="mirror")
+    effect.parameters["Tex"].set_value(TextureData((checker(2),)))
+    with pytest.raises(fxcompat.FxError, match="AddressU = mirror is not supported yet"):
+        render_effect(effect, screen_quad(), (8, 8))
+
+
+def test_driver_errors_map_back_to_the_effect_line(ctx: Any) -> None:
+    effect = fxcompat.load_effect(Path(__file__).parent.parent / "effects" / "NormalMap.fx", ctx=ctx)
+    error = effect.driver_error("0:63(12): error: something the driver disliked")
+    (diagnostic,) = error.diagnostics
+    assert diagnostic.code is Code.DRIVER
+    assert diagnostic.span is not None and diagnostic.span.line == 63
+    assert diagnostic.span.file.endswith("NormalMap.fx")
+
+
+def test_xna_matrices_follow_xna_conventions() -> None:
+    view = xna.create_look_at((0, 0, 3), (0, 0, 0), (0, 1, 0))
+    np.testing.assert_allclose(xna.transform([[0, 0, 0]], view), [[0, 0, -3, 1]])
+    projection = xna.create_perspective_field_of_view(np.pi / 2, 1.0, 1.0, 10.0)
+    near, far = xna.transform([[0, 0, -1], [0, 0, -10]], projection)
+    np.testing.assert_allclose([near[2] / near[3], far[2] / far[3]], [0.0, 1.0], atol=1e-12)
