@@ -32,6 +32,8 @@ update-golden: setup
 	$(BIN)/python -m pytest -q --update-golden
 
 bench: setup
+	@command -v spirv-cross >/dev/null || { if [ "$$(id -u)" = 0 ]; then SUDO=; else SUDO=sudo; fi; \
+		$$SUDO apt-get update -q && $$SUDO apt-get install -y -q spirv-cross; }
 	$(BIN)/python bench/translate.py
 
 setup: system-packages $(STAMP)
