@@ -34,7 +34,10 @@ VSOut VS(float4 position : POSITION0, float2 uv : TEXCOORD0)
     return o;
 }
 float4 PS(VSOut input) : COLOR0 { return tex2D(TexSampler, input.UV); }
-technique Textured { pass P0 { VertexShader = compile vs_2_0 VS(); PixelShader = compile ps_2_0 PS(); } }
+technique Textured
+{
+    pass P0 { VertexShader = compile vs_2_0 VS(); PixelShader = compile ps_2_0 PS(); }
+}
 """
 
 
@@ -102,7 +105,9 @@ def test_address_clamp_stretches_the_edge_texel(ctx: Any, tmp_path: Path) -> Non
     texels[:, 1] = (255, 255, 255, 255)  # right column white
     images = {}
     for address in ("wrap", "clamp"):
-        effect = textured_effect(ctx, tmp_path, address=address, repeat="2", mag="point", mip="none")
+        effect = textured_effect(
+            ctx, tmp_path, address=address, repeat="2", mag="point", mip="none"
+        )
         effect.parameters["Tex"].set_value(TextureData((texels,)))
         images[address] = render_effect(effect, screen_quad(), (16, 16))[..., 0]
     assert images["wrap"][8, 9] == 0  # u just past 1: wraps back to the black column
@@ -117,7 +122,9 @@ def test_unsupported_address_mode_names_itself(ctx: Any, tmp_path: Path) -> None
 
 
 def test_driver_errors_map_back_to_the_effect_line(ctx: Any) -> None:
-    effect = fxcompat.load_effect(Path(__file__).parent.parent / "effects" / "NormalMap.fx", ctx=ctx)
+    effect = fxcompat.load_effect(
+        Path(__file__).parent.parent / "effects" / "NormalMap.fx", ctx=ctx
+    )
     error = effect.driver_error("0:63(12): error: something the driver disliked")
     (diagnostic,) = error.diagnostics
     assert diagnostic.code is Code.DRIVER
