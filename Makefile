@@ -13,7 +13,7 @@ DEMO_ARGS := render effects/NormalMap.fx --model models/sphere.obj \
 	--texture ColorMap=textures/brick_color.png --texture NormalMap=textures/brick_normal.png \
 	--size 512x512 -o out/NormalMap.png --timings
 
-.PHONY: demo test check pytest update-golden bench setup system-packages clean
+.PHONY: demo test check pytest update-golden bench fuzz setup system-packages clean
 
 demo: setup
 	$(BIN)/fxcompat $(DEMO_ARGS)
@@ -35,6 +35,9 @@ bench: setup
 	@command -v spirv-cross >/dev/null || { if [ "$$(id -u)" = 0 ]; then SUDO=; else SUDO=sudo; fi; \
 		$$SUDO apt-get update -q && $$SUDO apt-get install -y -q spirv-cross; }
 	$(BIN)/python bench/translate.py
+
+fuzz: setup
+	$(BIN)/python -m tests.fuzzing --seed 1 --count 5000
 
 setup: system-packages $(STAMP)
 

@@ -13,7 +13,13 @@ from collections.abc import Iterator
 from typing import TYPE_CHECKING, Any
 
 from lark import Lark, Token, Transformer, Tree, v_args
-from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
+from lark.exceptions import (
+    UnexpectedCharacters,
+    UnexpectedEOF,
+    UnexpectedInput,
+    UnexpectedToken,
+    VisitError,
+)
 
 from fxcompat import ast
 from fxcompat.diagnostics import Code, FxError
@@ -99,7 +105,12 @@ def parse(pre: Preprocessed) -> ast.Module:
         tree = parser.parse(pre.text)
     except UnexpectedInput as exc:
         raise _syntax_error(exc, pre) from None
-    module = ToAst(pre.line_map).transform(tree)
+    try:
+        module = ToAst(pre.line_map).transform(tree)
+    except VisitError as exc:  # lark wraps what a transformer method raises
+        if isinstance(exc.orig_exc, FxError):
+            raise exc.orig_exc from None
+        raise
     assert isinstance(module, ast.Module)
     return module
 
@@ -276,11 +287,17 @@ class ToAst(Transformer[Token, Any]):
 
     def vector_template(self, meta: Any, items: list[Any]) -> ast.TypeSpec:
         _, scalar, size = items
-        return ast.TypeSpec("vector", (str(scalar), int(size)), span=self._span(meta))
+        return ast.TypeSpec(
+            "vector", (str(scalar), self._int_value(str(size), meta)), span=self._span(meta)
+        )
 
     def matrix_template(self, meta: Any, items: list[Any]) -> ast.TypeSpec:
         _, scalar, rows, cols = items
-        return ast.TypeSpec("matrix", (str(scalar), int(rows), int(cols)), span=self._span(meta))
+        return ast.TypeSpec(
+            "matrix",
+            (str(scalar), self._int_value(str(rows), meta), self._int_value(str(cols), meta)),
+            span=self._span(meta),
+        )
 
     def void_type(self, meta: Any, items: list[Any]) -> ast.TypeSpec:
         return ast.TypeSpec("void", span=self._span(meta))
@@ -309,7 +326,7 @@ class ToAst(Transformer[Token, Any]):
 
     def state_assign(self, meta: Any, items: list[Any]) -> ast.StateAssign:
         name, index, value = items
-        index_value = None if index is None else int(str(index), 0)
+        index_value = None if index is None else self._int_value(str(index), meta)
         return ast.StateAssign(name, index_value, value, span=self._span(meta))
 
     def state_name(self, meta: Any, items: list[Any]) -> str:
@@ -421,7 +438,19 @@ class ToAst(Transformer[Token, Any]):
 
     def int_literal(self, meta: Any, items: list[Any]) -> ast.Literal:
         text = str(items[0])
-        return ast.Literal(int(text.rstrip("uUlL"), 0), "int", text, span=self._span(meta))
+        return ast.Literal(self._int_value(text, meta), "int", text, span=self._span(meta))
+
+    def _int_value(self, text: str, meta: Any) -> int:
+        """C's rules, as HLSL's: 0x.. hexadecimal, a leading 0 octal, else decimal."""
+        digits = text.rstrip("uUlL")
+        if digits[:2].lower() == "0x":
+            return int(digits, 16)
+        if len(digits) > 1 and digits.startswith("0"):
+            if not all(c in "01234567" for c in digits):
+                message = f"invalid octal literal {text!r} (a leading 0 means octal)"
+                raise FxError.at(Code.SYNTAX, message, self._span(meta))
+            return int(digits, 8)
+        return int(digits)
 
     def float_literal(self, meta: Any, items: list[Any]) -> ast.Literal:
         text = str(items[0])

@@ -11,6 +11,7 @@ The VS output position goes through the one D3D -> GL clip-space fix-up (`POSITI
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 
 from fxcompat.diagnostics import Code, DiagnosticSink
@@ -27,6 +28,7 @@ POSITION_FIXUP = (
 )
 
 FLOAT4 = Vector(Kind.FLOAT, 4)
+_COLOR_OUTPUT = re.compile(r"^COLOR(\d+)$")
 _POSITION_SEMANTICS = {"POSITION0", "SV_POSITION0"}
 
 
@@ -261,11 +263,12 @@ class EntryWrapper:
         semantic = output_semantic(slot.semantic)
         if semantic == "DEPTH0":
             return f"gl_FragDepth = {_converted(slot.access, slot.type, FLOAT)};"
-        if not semantic.startswith("COLOR"):
-            message = f"pixel shader output semantic {slot.semantic!r} is not a colour or depth"
+        colour = _COLOR_OUTPUT.match(semantic)
+        if colour is None or int(colour.group(1)) > 7:
+            message = f"pixel shader output semantic {slot.semantic!r} is not COLOR0-7 or DEPTH"
             self.sink.error(Code.BAD_SEMANTIC, message, self.span)
             return None
-        location = int(semantic[len("COLOR") :])
+        location = int(colour.group(1))
         name = f"o_{semantic}"
         decls.append(f"layout(location = {location}) out vec4 {name};")
         interface.outputs.append(FragmentOutput(semantic, name, location))

@@ -34,7 +34,6 @@ from fxcompat.types import (
     Type,
     Vector,
     is_numeric,
-    kind_of,
     parse_builtin,
     with_kind,
 )
@@ -210,6 +209,9 @@ class Checker:
         self.current = info
         body = self.block(decl.body, scope)
         self.current = None
+        if info.return_type not in (Other("void"), ERROR) and not always_returns(body):
+            message = f"{decl.name!r}: not all control paths return a value"
+            self.sink.error(Code.NOT_ALL_PATHS_RETURN, message, decl.span)
         info.decl = dataclasses.replace(decl, body=body)
         self.function_of_decl[id(info.decl)] = info
         self.keep.append(info.decl)
@@ -446,8 +448,12 @@ class Checker:
     def expr_Index(self, expr: ast.Index) -> tuple[Any, Type]:
         obj, t = self.expr(expr.obj)
         index, it = self.expr(expr.index)
-        if it != ERROR and kind_of(it) is not None:
+        if isinstance(it, Scalar | Vector) and (isinstance(it, Scalar) or it.size == 1):
             index = self.convert(index, it, INT, "index")
+        elif it != ERROR:
+            self.sink.error(
+                Code.BAD_INDEX, f"an index must be a scalar, not '{it}'", expr.index.span
+            )
         new = dataclasses.replace(expr, obj=obj, index=index)
         if isinstance(t, Array):
             return new, t.element
@@ -537,6 +543,22 @@ class Checker:
         if symbol is None or symbol.const or symbol.kind is SymbolKind.GLOBAL:
             what = "a uniform parameter" if symbol and symbol.kind is SymbolKind.GLOBAL else "this"
             self.sink.error(Code.NOT_LVALUE, f"cannot assign to {what} (not an l-value)", expr.span)
+
+
+def always_returns(stmt: Any) -> bool:
+    """Whether every path through `stmt` ends in `return` (or `discard`), as fxc requires of a
+    function with a result; loops are not assumed to run."""
+    if isinstance(stmt, ast.Return | ast.Discard):
+        return True
+    if isinstance(stmt, ast.Block):
+        return any(always_returns(s) for s in stmt.stmts)
+    if isinstance(stmt, ast.If):
+        return (
+            stmt.otherwise is not None
+            and always_returns(stmt.then)
+            and always_returns(stmt.otherwise)
+        )
+    return False
 
 
 def _components(t: Type) -> int:

@@ -1,0 +1,64 @@
+"""A fixed-seed slice of the effect fuzzer (`make fuzz` runs thousands), plus the bugs it
+found, kept as regression cases."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pytest
+
+from fxcompat.diagnostics import Code, FxError
+from fxcompat.parse import parse
+from fxcompat.preprocess import preprocess
+from fxcompat.source import SourceFile
+from fxcompat.typecheck import check
+from tests.conftest import ROOT
+from tests.fuzzing import fuzz
+
+
+def test_mutated_normalmap_never_crashes_and_never_emits_bad_glsl(ctx: Any) -> None:
+    source = (ROOT / "effects" / "NormalMap.fx").read_text(encoding="utf-8")
+    result = fuzz(source, seed=2024, count=300, ctx=ctx)
+    assert result.crashes == []
+    assert result.driver_rejects == []
+    assert result.rejected > 20 and result.accepted > 5  # both outcomes are exercised
+
+
+def diagnostics_of(text: str) -> list[tuple[str, str]]:
+    with pytest.raises(FxError) as info:
+        check(parse(preprocess(SourceFile("t.fx", text))))
+    return [(d.code.value, d.message) for d in info.value.diagnostics]
+
+
+def test_leading_zero_literals_are_octal_and_bad_octal_is_a_syntax_error() -> None:
+    module = parse(preprocess(SourceFile("t.fx", "static const int a = 017;")))
+    assert module.decls[0].decls[0].init.value == 15  # type: ignore[union-attr]
+    with pytest.raises(FxError, match="invalid octal literal '089'"):
+        parse(preprocess(SourceFile("t.fx", "static const int a = 089;")))
+
+
+def test_indexing_with_a_struct_is_an_error() -> None:
+    found = diagnostics_of("struct S { float a; }; float3x3 m; float3 f(S s) { return m[s]; }")
+    assert found == [(Code.BAD_INDEX.value, "an index must be a scalar, not 'S'")]
+
+
+def test_a_function_that_can_end_without_return_is_x3507() -> None:
+    found = diagnostics_of("float f(float x) { if (x > 0) return 1; }")
+    assert found == [("X3507", "'f': not all control paths return a value")]
+
+
+def test_a_pixel_shader_output_that_is_not_a_colour_is_x4502(tmp_path: Any) -> None:
+    from fxcompat.compiler import compile_effect
+
+    path = tmp_path / "bad_output.fx"
+    path.write_text(
+        "float4 VS(float4 p : POSITION0) : POSITION0 { return p; }\n"
+        "float4 PS() : COLOR0TEXCOORD0 { return 1; }\n"
+        "technique T { pass P { VertexShader = compile vs_2_0 VS();"
+        " PixelShader = compile ps_2_0 PS(); } }\n"
+    )
+    with pytest.raises(FxError) as info:
+        compile_effect(path)
+    (diagnostic,) = info.value.diagnostics
+    assert diagnostic.code is Code.BAD_SEMANTIC and "'COLOR0TEXCOORD0'" in diagnostic.message
+    assert diagnostic.span is not None and diagnostic.span.line == 3
