@@ -62,3 +62,18 @@ def test_a_pixel_shader_output_that_is_not_a_colour_is_x4502(tmp_path: Any) -> N
     (diagnostic,) = info.value.diagnostics
     assert diagnostic.code is Code.BAD_SEMANTIC and "'COLOR0TEXCOORD0'" in diagnostic.message
     assert diagnostic.span is not None and diagnostic.span.line == 3
+
+
+def test_two_outputs_on_one_semantic_is_x4502(tmp_path: Any) -> None:
+    from fxcompat.compiler import compile_effect
+
+    path = tmp_path / "twice.fx"
+    path.write_text(
+        "struct O { float4 p : POSITION0; float2 a : TEXCOORD0; float3 b : TexCoord; };\n"
+        "O VS(float4 p : POSITION0) { O o = (O)0; o.p = p; return o; }\n"
+        "float4 PS(O i) : COLOR0 { return i.a.x; }\n"
+        "technique T { pass P { VertexShader = compile vs_2_0 VS();"
+        " PixelShader = compile ps_2_0 PS(); } }\n"
+    )
+    with pytest.raises(FxError, match=r"writes semantic TEXCOORD0 twice \(result.a and result.b\)"):
+        compile_effect(path)

@@ -173,12 +173,31 @@ class EntryWrapper:
         return out
 
     def _outputs(self) -> list[_Slot]:
-        """Every semantic slot the entry writes (its result and `out` parameters)."""
+        """Every semantic slot the entry writes (its result and `out` parameters), each
+        semantic once: two outputs on one semantic is an error, as in fxc."""
         slots = _slots("fx_result", self.info.return_type, self.info.decl.semantic)
         for param, local in zip(self.info.params, self.locals, strict=True):
             if "out" in param.modifiers or "inout" in param.modifiers:
                 slots += _slots(local, param.type, param.semantic)
-        return slots
+        unique: dict[str, _Slot] = {}
+        for slot in slots:
+            if slot.semantic in unique:
+                first, second = self._hlsl_name(unique[slot.semantic]), self._hlsl_name(slot)
+                message = (
+                    f"{self.info.decl.name!r} writes semantic {slot.semantic} twice "
+                    f"({first} and {second})"
+                )
+                self.sink.error(Code.BAD_SEMANTIC, message, self.span)
+                continue
+            unique[slot.semantic] = slot
+        return list(unique.values())
+
+    def _hlsl_name(self, slot: _Slot) -> str:
+        """How the source names a slot: 'result.Color', 'output.Position'."""
+        root, _, rest = slot.access.partition(".")
+        names = {local: p.name for local, p in zip(self.locals, self.info.params, strict=True)}
+        base = names.get(root, "result")
+        return f"{base}.{rest}" if rest else base
 
     def _main(self, fills: list[str], stores: list[str]) -> list[str]:
         """`main()`: declare the arguments, fill them, call the entry, store the results."""
