@@ -77,3 +77,9 @@ def test_two_outputs_on_one_semantic_is_x4502(tmp_path: Any) -> None:
     )
     with pytest.raises(FxError, match=r"writes semantic TEXCOORD0 twice \(result.a and result.b\)"):
         compile_effect(path)
+
+
+@pytest.mark.parametrize("index", ["-2", "3"])
+def test_constant_index_out_of_bounds_is_x3504(index: str) -> None:
+    found = diagnostics_of(f"float3x3 m; float3 f() {{ return m[{index}]; }}")
+    assert found == [("X3504", f"index {int(index)} is out of bounds for 'float3x3' (0 to 2)")]

@@ -455,6 +455,7 @@ class Checker:
                 Code.BAD_INDEX, f"an index must be a scalar, not '{it}'", expr.index.span
             )
         new = dataclasses.replace(expr, obj=obj, index=index)
+        self.check_bounds(expr.index, t)
         if isinstance(t, Array):
             return new, t.element
         if isinstance(t, Matrix):
@@ -464,6 +465,17 @@ class Checker:
         if t != ERROR:
             self.sink.error(Code.BAD_INDEX, f"cannot index '{t}'", expr.span)
         return new, ERROR
+
+    def check_bounds(self, index: Any, t: Type) -> None:
+        """A constant index outside the array, matrix or vector is an error, as in fxc."""
+        value = _constant_index(index)
+        length = {Array: "length", Matrix: "rows", Vector: "size"}.get(type(t))
+        if value is None or length is None:
+            return
+        limit = getattr(t, length)
+        if not 0 <= value < limit:
+            message = f"index {value} is out of bounds for '{t}' (0 to {limit - 1})"
+            self.sink.error(Code.INDEX_OUT_OF_BOUNDS, message, index.span)
 
     def expr_InitList(self, expr: ast.InitList) -> tuple[Any, Type]:
         self.sink.error(Code.SYNTAX, "a '{...}' list is only allowed in an initializer", expr.span)
@@ -543,6 +555,16 @@ class Checker:
         if symbol is None or symbol.const or symbol.kind is SymbolKind.GLOBAL:
             what = "a uniform parameter" if symbol and symbol.kind is SymbolKind.GLOBAL else "this"
             self.sink.error(Code.NOT_LVALUE, f"cannot assign to {what} (not an l-value)", expr.span)
+
+
+def _constant_index(expr: Any) -> int | None:
+    """The value of an integer literal index, possibly negated; None when not constant."""
+    if isinstance(expr, ast.Literal) and expr.kind == "int":
+        return int(expr.value)
+    if isinstance(expr, ast.UnaryOp) and expr.op in "+-":
+        inner = _constant_index(expr.operand)
+        return None if inner is None else (-inner if expr.op == "-" else inner)
+    return None
 
 
 def always_returns(stmt: Any) -> bool:
