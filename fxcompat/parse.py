@@ -357,8 +357,9 @@ class ToAst(Transformer[Token, Any]):
         return tuple(str(i) for i in items if isinstance(i, Token) and i.type == "IDENT")
 
     def if_stmt(self, meta: Any, items: list[Any]) -> ast.If:
-        attributes, cond, then, otherwise = items
-        return ast.If(attributes, cond, then, otherwise, span=self._span(meta))
+        attributes, cond, then, *otherwise = items
+        other = otherwise[0] if otherwise else None
+        return ast.If(attributes, cond, then, other, span=self._span(meta))
 
     def for_stmt(self, meta: Any, items: list[Any]) -> ast.For:
         attributes, init, cond, step, body = items

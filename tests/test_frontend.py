@@ -179,3 +179,22 @@ def test_locals_shadow_globals_of_the_same_name() -> None:
     tm = typed("float4x4 View; float3 f() { float3 View = 1; return View; }")
     (ret,) = [s for s in tm.function("f").decl.body.stmts if isinstance(s, ast.Return)]  # type: ignore[union-attr]
     assert str(tm.type_of(ret.value)) == "float3"
+
+
+def test_grammar_has_no_conflicts_or_terminal_collisions() -> None:
+    from lark import Lark
+
+    # strict=True (with interegular installed) refuses shift/reduce conflicts and regex
+    # collisions that lark would otherwise resolve silently.
+    Lark.open_from_package(
+        "fxcompat", "fx.lark", ("grammar",), parser="lalr", lexer="contextual", strict=True
+    )
+
+
+def test_dangling_else_binds_to_the_nearest_if() -> None:
+    m = module(
+        "float f(float a, float b) { if (a > 0) if (b > 0) return 1; else return 2; return 3; }"
+    )
+    outer = m.decls[0].body.stmts[0]  # type: ignore[union-attr]
+    assert isinstance(outer, ast.If) and outer.otherwise is None
+    assert isinstance(outer.then, ast.If) and isinstance(outer.then.otherwise, ast.Return)
