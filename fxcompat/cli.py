@@ -167,7 +167,7 @@ def interface_json(p: PassGLSL) -> dict[str, Any]:
     i = p.interface
     return {
         "attributes": [vars_of(a) for a in i.attributes],
-        "varyings": [vars_of(v) for v in i.varyings],
+        "varyings": [{**vars_of(v), "type": str(v.type)} for v in i.varyings],
         "outputs": [vars_of(o) for o in i.outputs],
         "uniforms": [
             {"name": u.name, "glsl_name": u.glsl_name, "type": str(u.type)} for u in i.uniforms

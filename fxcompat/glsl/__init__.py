@@ -22,8 +22,8 @@ from fxcompat.glsl.program import (
     stage_text,
     struct_text,
 )
-from fxcompat.typecheck import FunctionInfo, SymbolKind, TypedModule
-from fxcompat.types import Sampler, Texture, Type
+from fxcompat.typecheck import FunctionInfo, Symbol, SymbolKind, TypedModule
+from fxcompat.types import Sampler, Texture
 
 CONVENTIONS = (
     "HLSL row-major matrices are held transposed in GLSL (column i = row i); every mul() "
@@ -96,26 +96,10 @@ def translate_pass(
     interface = Interface()
     vertex, vs_naming = _stage(model, p.vertex, vs_info, interface, sink, file_ids, None)
     varyings = {v.semantic: v for v in interface.varyings}
-    varying_types = _varying_types(vs_info, interface)
-    fragment, ps_naming = _stage(
-        model, p.pixel, ps_info, interface, sink, file_ids, (varyings, varying_types)
-    )
+    fragment, ps_naming = _stage(model, p.pixel, ps_info, interface, sink, file_ids, varyings)
     interface.renames = {**vs_naming.renames, **ps_naming.renames}
     adaptations = _adaptations(typed, interface, p)
     return PassGLSL(technique, p.name, vertex, fragment, interface, adaptations)
-
-
-def _varying_types(vs_info: FunctionInfo, interface: Interface) -> dict[str, Type]:
-    from fxcompat.glsl.interface import _slots
-
-    types: dict[str, Type] = {}
-    for slot in _slots("r", vs_info.return_type, vs_info.decl.semantic):
-        types[slot.semantic] = slot.type
-    for param in vs_info.params:
-        if "out" in param.modifiers or "inout" in param.modifiers:
-            for slot in _slots("r", param.type, param.semantic):
-                types[slot.semantic] = slot.type
-    return types
 
 
 def _stage(
@@ -125,7 +109,7 @@ def _stage(
     interface: Interface,
     sink: DiagnosticSink,
     file_ids: dict[str, int],
-    pixel_inputs: tuple[dict[str, Varying], dict[str, Type]] | None,
+    varyings: dict[str, Varying] | None,
 ) -> tuple[str, Naming]:
     typed: TypedModule = model.typed
     parts = reachable(typed, info)
@@ -142,17 +126,19 @@ def _stage(
         sink,
         shader.span,
     )
-    if pixel_inputs is None:
+    if varyings is None:
         decls, main = wrapper.vertex_main(interface)
     else:
-        decls, main = wrapper.pixel_main(interface, *pixel_inputs)
+        decls, main = wrapper.pixel_main(interface, varyings)
     body = "\n".join(functions)
     structs = [struct_text(s, naming) for s in parts.structs]
     sections = [helper_text(body), structs, globals_, decls, functions, main]
     return stage_text(generator.VERSION, sections), naming
 
 
-def _record_uniforms(model: EffectModel, used: list, naming: Naming, interface: Interface) -> None:  # type: ignore[type-arg]
+def _record_uniforms(
+    model: EffectModel, used: list[Symbol], naming: Naming, interface: Interface
+) -> None:
     known = {u.name for u in interface.uniforms} | {s.sampler for s in interface.samplers}
     for symbol in used:
         if symbol.kind is not SymbolKind.GLOBAL or symbol.name in known:

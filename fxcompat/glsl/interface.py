@@ -52,10 +52,13 @@ class Attribute:
 
 @dataclass(frozen=True, slots=True)
 class Varying:
+    # A vertex-shader output carried to the pixel shader: semantic, GLSL name and type,
+    # whether it is not interpolated, and the HLSL type the vertex shader wrote.
     semantic: str
     name: str
     glsl_type: str
-    flat: bool = False
+    flat: bool
+    type: Type
 
 
 @dataclass(frozen=True, slots=True)
@@ -250,7 +253,9 @@ class EntryWrapper:
             name = f"v_{slot.semantic}"
             flat = slot.flat or _is_integer(slot.type)
             decls.append(f"{'flat ' if flat else ''}out {glsl_type(slot.type)} {name};")
-            interface.varyings.append(Varying(slot.semantic, name, glsl_type(slot.type), flat))
+            interface.varyings.append(
+                Varying(slot.semantic, name, glsl_type(slot.type), flat, slot.type)
+            )
             lines.append(f"{name} = {slot.access};")
         if not wrote_position:
             message = f"vertex shader {self.info.decl.name!r} writes no POSITION output"
@@ -258,14 +263,14 @@ class EntryWrapper:
         return lines
 
     def pixel_main(
-        self, interface: Interface, varyings: dict[str, Varying], varying_types: dict[str, Type]
+        self, interface: Interface, varyings: dict[str, Varying]
     ) -> tuple[list[str], list[str]]:
         """(declarations, main lines) for a pixel shader entry reading the VS varyings."""
         decls: list[str] = []
         declared: set[str] = set()
         fills = []
         for slot in self._inputs():
-            source = self._pixel_input(slot, varyings, varying_types)
+            source = self._pixel_input(slot, varyings)
             if slot.semantic in varyings and slot.semantic not in declared:
                 declared.add(slot.semantic)
                 varying = varyings[slot.semantic]
@@ -293,9 +298,7 @@ class EntryWrapper:
         interface.outputs.append(FragmentOutput(semantic, name, location))
         return f"{name} = {_converted(slot.access, slot.type, FLOAT4)};"
 
-    def _pixel_input(
-        self, slot: _Slot, varyings: dict[str, Varying], varying_types: dict[str, Type]
-    ) -> str:
+    def _pixel_input(self, slot: _Slot, varyings: dict[str, Varying]) -> str:
         if slot.semantic in _POSITION_SEMANTICS or slot.semantic == "VPOS0":
             # D3D pixel coordinates: row 0 is the top row, which our flipped framebuffer keeps.
             position = "vec4(gl_FragCoord.xy, gl_FragCoord.z, 1.0 / gl_FragCoord.w)"
@@ -310,7 +313,7 @@ class EntryWrapper:
             )
             self.sink.warn(Code.BAD_SEMANTIC, message, self.span)
             return f"{glsl_type(slot.type)}(0)"
-        return _converted(varying.name, varying_types[slot.semantic], slot.type)
+        return _converted(varying.name, varying.type, slot.type)
 
 
 def _constant(value: object, t: Type) -> str:
