@@ -80,7 +80,9 @@ def _parser() -> Lark:
 
 
 class _NamesPlaceholder:
-    """Lets the cached parser be built once; the real name set is swapped in per parse."""
+    """Lets the cached parser be built once; the real name set is swapped in per parse.
+
+    This makes `parse` non-reentrant within one process (batch work uses a process pool)."""
 
     always_accept = ("IDENT",)
     current: TypeNameLexer = TypeNameLexer(frozenset())

@@ -23,6 +23,7 @@ from fxcompat.effect import Parameter, Pass, value_shape
 from fxcompat.glsl import PassGLSL
 from fxcompat.runtime import states as st
 from fxcompat.runtime.context import shared_context
+from fxcompat.source import Span
 from fxcompat.types import Array, Kind, Sampler, Texture, kind_of
 
 _DRIVER_LINE = re.compile(r"(\d+):(\d+)\((\d+)\)")
@@ -283,8 +284,6 @@ class Effect:
         match = _DRIVER_LINE.search(message)
         span = None
         if match and int(match.group(1)) < len(files):
-            from fxcompat.source import Span
-
             source = files[int(match.group(1))]
             span = Span.point(source, int(match.group(2)), 1)
         first = message.strip().splitlines()[-1] if message.strip() else message

@@ -82,6 +82,7 @@ class Checker:
         self.functions: dict[str, list[FunctionInfo]] = {}
         self.function_of_decl: dict[int, FunctionInfo] = {}
         self.current: FunctionInfo | None = None
+        self.scope = self.globals  # where names resolve now; statements move it
 
     # ---- bookkeeping
 
@@ -297,12 +298,8 @@ class Checker:
 
     # ---- expressions
 
-    scope: Scope
-
     def expr(self, expr: Any) -> tuple[Any, Type]:
         """Check `expr`; returns the rewritten expression and its type."""
-        if not hasattr(self, "scope"):
-            self.scope = self.globals
         method = getattr(self, "expr_" + type(expr).__name__, None)
         if method is None:
             self.sink.error(
