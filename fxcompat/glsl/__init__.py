@@ -23,7 +23,7 @@ from fxcompat.glsl.program import (
     struct_text,
 )
 from fxcompat.typecheck import FunctionInfo, Symbol, SymbolKind, TypedModule
-from fxcompat.types import Sampler, Texture
+from fxcompat.types import Array, Sampler, Struct, Texture, Type
 
 CONVENTIONS = (
     "HLSL row-major matrices are held transposed in GLSL (column i = row i); every mul() "
@@ -117,7 +117,7 @@ def _stage(
     generator = GLSL330(typed, naming, file_ids)
     functions = [generator.function(f) for f in parts.functions]
     globals_ = [g for s in parts.globals if (g := global_text(s, typed, generator))]
-    _record_uniforms(model, parts.globals, naming, interface)
+    _record_uniforms(model, parts.globals, naming, interface, sink)
     wrapper = EntryWrapper(
         info,
         naming.functions.get(id(info), info.decl.name),
@@ -137,7 +137,11 @@ def _stage(
 
 
 def _record_uniforms(
-    model: EffectModel, used: list[Symbol], naming: Naming, interface: Interface
+    model: EffectModel,
+    used: list[Symbol],
+    naming: Naming,
+    interface: Interface,
+    sink: DiagnosticSink,
 ) -> None:
     known = {u.name for u in interface.uniforms} | {s.sampler for s in interface.samplers}
     for symbol in used:
@@ -146,13 +150,22 @@ def _record_uniforms(
         if isinstance(symbol.type, Texture):
             continue
         glsl_name = naming.symbol(symbol)
-        if isinstance(symbol.type, Sampler):
+        if _holds_struct(symbol.type):
+            message = f"struct-typed parameter {symbol.name!r} is not supported yet"
+            sink.error(Code.UNSUPPORTED, message, symbol.span)
+        elif isinstance(symbol.type, Sampler):
             state = model.samplers.get(symbol.name)
             texture = state.texture if state else None
             unit = len(interface.samplers)
             interface.samplers.append(SamplerBinding(symbol.name, glsl_name, texture, unit))
         else:
             interface.uniforms.append(Uniform(symbol.name, glsl_name, symbol.type))
+
+
+def _holds_struct(t: Type) -> bool:
+    while isinstance(t, Array):
+        t = t.element
+    return isinstance(t, Struct)
 
 
 def _adaptations(typed: TypedModule, interface: Interface, p: Pass) -> tuple[str, ...]:
