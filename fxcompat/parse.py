@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import functools
 import re
-from collections.abc import Iterator
 from typing import TYPE_CHECKING, Any
 
 from lark import Lark, Token, Transformer, Tree, v_args
@@ -48,22 +47,6 @@ _TERMINAL_WORDS = {
 }
 
 
-class TypeNameLexer:
-    """Lark post-lexer: retypes IDENT tokens naming a declared struct or typedef to TYPE_NAME."""
-
-    always_accept = ("IDENT",)
-
-    def __init__(self, type_names: frozenset[str]):
-        self.type_names = type_names
-
-    def process(self, stream: Iterator[Token]) -> Iterator[Token]:
-        for token in stream:
-            if token.type == "IDENT" and token.value in self.type_names:
-                yield Token.new_borrow_pos("TYPE_NAME", token.value, token)
-            else:
-                yield token
-
-
 @functools.cache
 def _parser() -> Lark:
     return Lark.open_from_package(
@@ -74,35 +57,13 @@ def _parser() -> Lark:
         lexer="contextual",
         propagate_positions=True,
         maybe_placeholders=True,
-        postlex=_NamesPlaceholder(),
         cache=True,
     )
-
-
-class _NamesPlaceholder:
-    """Lets the cached parser be built once; the real name set is swapped in per parse.
-
-    This makes `parse` non-reentrant within one process (batch work uses a process pool)."""
-
-    always_accept = ("IDENT",)
-    current: TypeNameLexer = TypeNameLexer(frozenset())
-
-    def process(self, stream: Iterator[Token]) -> Iterator[Token]:
-        return self.current.process(stream)
-
-
-def declared_type_names(text: str) -> frozenset[str]:
-    """Every identifier declared by `struct X` or `typedef ... X;` in `text`."""
-    names = set()
-    for match in _DECLARED_TYPE.finditer(text):
-        names.add(match.group(1) or match.group(2))
-    return frozenset(names)
 
 
 def parse(pre: Preprocessed) -> ast.Module:
     """Parse preprocessed text into a Module; raises FxError (X3000) on a syntax error."""
     parser = _parser()
-    _NamesPlaceholder.current = TypeNameLexer(declared_type_names(pre.text))
     try:
         tree = parser.parse(pre.text)
     except UnexpectedInput as exc:
@@ -405,9 +366,18 @@ class ToAst(Transformer[Token, Any]):
     def conditional(self, meta: Any, items: list[Any]) -> ast.Conditional:
         return ast.Conditional(*items, span=self._span(meta))
 
-    def binary_op(self, meta: Any, items: list[Any]) -> ast.BinaryOp:
-        left, op, right = items
-        return ast.BinaryOp(str(op), left, right, span=self._span(meta))
+    def binary_chain(self, meta: Any, items: list[Any]) -> Any:
+        """operand (op operand)* -> BinaryOp tree by C precedence, left-associative."""
+        operands: list[Any] = [items[0]]
+        operators: list[str] = []
+        for op, operand in zip(items[1::2], items[2::2], strict=True):
+            while operators and BINARY_PRECEDENCE[operators[-1]] >= BINARY_PRECEDENCE[str(op)]:
+                _reduce_top(operands, operators)
+            operators.append(str(op))
+            operands.append(operand)
+        while operators:
+            _reduce_top(operands, operators)
+        return operands[0]
 
     def unary_op(self, meta: Any, items: list[Any]) -> ast.UnaryOp:
         op, operand = items
@@ -417,8 +387,20 @@ class ToAst(Transformer[Token, Any]):
         operand, op = items
         return ast.PostfixOp(str(op), operand, span=self._span(meta))
 
+    def paren_cast(self, meta: Any, items: list[Any]) -> ast.Cast:
+        """`(Name)x`: a cast to a struct or typedef; the checker verifies Name is a type."""
+        inner, operand = items
+        if not isinstance(inner, ast.Name):
+            raise FxError.at(
+                Code.SYNTAX,
+                "syntax error: expected a type name in '(...)' before an operand",
+                inner.span,
+            )
+        type_ = ast.TypeSpec(inner.ident, span=inner.span)
+        return ast.Cast(type_, operand, span=self._span(meta))
+
     def cast(self, meta: Any, items: list[Any]) -> ast.Cast:
-        type_, _array_dims, operand = items  # (float[2])x: array casts are rare; ignored
+        type_, operand = items
         return ast.Cast(type_, operand, span=self._span(meta))
 
     def member(self, meta: Any, items: list[Any]) -> ast.Member:
@@ -469,9 +451,29 @@ class ToAst(Transformer[Token, Any]):
         raise NotImplementedError(f"no AST builder for grammar rule {data!r}")
 
 
+# C's binary precedence (higher binds tighter); twin of glsl/generator.PRECEDENCE.
+BINARY_PRECEDENCE = {
+    "||": 4, "&&": 5, "|": 6, "^": 7, "&": 8, "==": 9, "!=": 9,
+    "<": 10, ">": 10, "<=": 10, ">=": 10, "<<": 11, ">>": 11,
+    "+": 12, "-": 12, "*": 13, "/": 13, "%": 13,
+}  # fmt: skip
+
+
+def _reduce_top(operands: list[Any], operators: list[str]) -> None:
+    right, left = operands.pop(), operands.pop()
+    span = _join(left.span, right.span)
+    operands.append(ast.BinaryOp(operators.pop(), left, right, span=span))
+
+
+def _join(first: Span, last: Span) -> Span:
+    if first.file != last.file:
+        return first
+    return Span(first.file, first.line, first.col, last.end_line, last.end_col, first.source)
+
+
 def _opt_str(token: Any) -> str | None:
     return None if token is None else str(token)
 
 
-__all__ = ["ToAst", "TypeNameLexer", "declared_type_names", "parse"]
+__all__ = ["ToAst", "parse"]
 _ = Tree  # lark's Tree is the transformer's input type

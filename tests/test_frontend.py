@@ -198,3 +198,47 @@ def test_dangling_else_binds_to_the_nearest_if() -> None:
     outer = m.decls[0].body.stmts[0]  # type: ignore[union-attr]
     assert isinstance(outer, ast.If) and outer.otherwise is None
     assert isinstance(outer.then, ast.If) and isinstance(outer.then.otherwise, ast.Return)
+
+
+def test_binary_operators_follow_c_precedence_and_associativity() -> None:
+    m = module(
+        "float f(int a, int b, int c) {"
+        " return a + b * c << 1 < a == b & c ^ a | b && c || a - b - c; }"
+    )
+    ret = m.decls[0].body.stmts[0].value  # type: ignore[union-attr]
+
+    def shape(e: Any) -> Any:
+        if isinstance(e, ast.BinaryOp):
+            return (e.op, shape(e.left), shape(e.right))
+        return e.ident if isinstance(e, ast.Name) else e.value
+
+    assert shape(ret) == (
+        "||",
+        (
+            "&&",
+            (
+                "|",
+                (
+                    "^",
+                    ("&", ("==", ("<", ("<<", ("+", "a", ("*", "b", "c")), 1), "a"), "b"), "c"),
+                    "a",
+                ),
+                "b",
+            ),
+            "c",
+        ),
+        ("-", ("-", "a", "b"), "c"),
+    )
+
+
+def test_increment_compound_assignment_and_casts_lex_apart_from_binary_operators() -> None:
+    m = module(
+        "struct S { float a; }; float f(float x) {"
+        " int i = 0; i++; i <<= 2; x += 1; S s = (S)0; return (float)i - x; }"
+    )
+    stmts = m.decls[1].body.stmts  # type: ignore[union-attr]
+    assert isinstance(stmts[1].expr, ast.PostfixOp)
+    assert (stmts[2].expr.op, stmts[3].expr.op) == ("<<=", "+=")
+    assert isinstance(stmts[4].decls[0].init, ast.Cast)
+    ret = stmts[5].value
+    assert isinstance(ret, ast.BinaryOp) and isinstance(ret.left, ast.Cast)
