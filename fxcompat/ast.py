@@ -109,6 +109,15 @@ class Call:
 
 
 @dataclass(frozen=True, slots=True)
+class MethodCall:
+    # obj.name(args): D3D10 texture methods (`T.Sample(S, uv)`, `T.SampleLevel(...)`).
+    obj: Expr
+    name: str
+    args: tuple[Expr, ...]
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@dataclass(frozen=True, slots=True)
 class Constructor:
     # type(args): float4(v, 1.0), float3x3(r0, r1, r2).
     type: TypeSpec
@@ -173,6 +182,7 @@ Expr = (
     | Conditional
     | Comma
     | Call
+    | MethodCall
     | Constructor
     | Cast
     | Member
@@ -379,6 +389,23 @@ class DoWhile:
 
 
 @dataclass(frozen=True, slots=True)
+class Case:
+    # case value: stmts (value None for `default:`); falls through like C.
+    value: Expr | None
+    stmts: tuple[Stmt, ...]
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@dataclass(frozen=True, slots=True)
+class Switch:
+    # [attributes] switch (cond) { cases }
+    attributes: tuple[str, ...]
+    cond: Expr
+    cases: tuple[Case, ...]
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+@dataclass(frozen=True, slots=True)
 class Break:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
@@ -403,6 +430,7 @@ Stmt = (
     | For
     | While
     | DoWhile
+    | Switch
     | Break
     | Continue
     | Discard
@@ -441,7 +469,17 @@ class Technique:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-Decl = StructDecl | TypedefDecl | DeclStmt | FunctionDecl | Technique
+@dataclass(frozen=True, slots=True)
+class CBufferDecl:
+    # cbuffer/tbuffer name : register { declarations }: members are ordinary parameters.
+    keyword: str
+    name: str
+    register: Register | None
+    decls: tuple[DeclStmt, ...]
+    span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
+
+
+Decl = StructDecl | TypedefDecl | DeclStmt | FunctionDecl | Technique | CBufferDecl
 
 
 @dataclass(frozen=True, slots=True)
@@ -466,6 +504,7 @@ Node = (
     | Pass
     | StateAssign
     | SamplerStateBlock
+    | Case
 )
 
 

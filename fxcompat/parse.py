@@ -192,6 +192,17 @@ class ToAst(Transformer[Token, Any]):
 
         return make
 
+    def block_declarator(self, meta: Any, items: list[Any]) -> Any:
+        return self.var_declarator(meta, items)
+
+    def state_block(self, meta: Any, items: list[Any]) -> ast.SamplerStateBlock:
+        return ast.SamplerStateBlock(tuple(items), span=self._span(meta))
+
+    def cbuffer_decl(self, meta: Any, items: list[Any]) -> ast.CBufferDecl:
+        keyword, name, register, *decls = items
+        span = self._span(meta)
+        return ast.CBufferDecl(str(keyword), str(name), register, tuple(decls), span=span)
+
     def local_declarator(self, meta: Any, items: list[Any]) -> Any:
         name, dims, semantic, init = items
         return self.var_declarator(meta, [name, dims, semantic, None, None, init])
@@ -237,7 +248,7 @@ class ToAst(Transformer[Token, Any]):
         return tuple(items)
 
     def param(self, meta: Any, items: list[Any]) -> ast.Param:
-        modifiers = _tokens(tuple(items), "PARAM_MODIFIER")
+        modifiers = _tokens(tuple(items), "PARAM_MODIFIER", "INTERP_MODIFIER")
         type_, name, dims, semantic, default = items[len(modifiers) :]
         return ast.Param(
             modifiers, type_, str(name), dims, semantic, default, span=self._span(meta)
@@ -295,6 +306,17 @@ class ToAst(Transformer[Token, Any]):
     def state_name(self, meta: Any, items: list[Any]) -> str:
         return str(items[0])
 
+    def state_call(self, meta: Any, items: list[Any]) -> ast.StateAssign:
+        """D3D10 `SetVertexShader(CompileShader(vs_4_0, VS()))` as the D3D9 state it sets;
+        extra arguments (blend factor, sample mask, stencil reference) are dropped."""
+        name, value, *_extra = items
+        state = str(name)[3:] if str(name).startswith("Set") else str(name)
+        return ast.StateAssign(state, None, value, span=self._span(meta))
+
+    def compile_shader10(self, meta: Any, items: list[Any]) -> ast.CompileShader:
+        _, profile, entry, args = items
+        return ast.CompileShader(str(profile), str(entry), args or (), span=self._span(meta))
+
     def compile_shader(self, meta: Any, items: list[Any]) -> ast.CompileShader:
         _, profile, entry, args = items
         return ast.CompileShader(str(profile), str(entry), args or (), span=self._span(meta))
@@ -330,6 +352,17 @@ class ToAst(Transformer[Token, Any]):
 
     def for_expr_init(self, meta: Any, items: list[Any]) -> ast.ExprStmt | None:
         return None if items[0] is None else ast.ExprStmt(items[0], span=self._span(meta))
+
+    def switch_stmt(self, meta: Any, items: list[Any]) -> ast.Switch:
+        attributes, cond, *cases = items
+        return ast.Switch(attributes, cond, tuple(cases), span=self._span(meta))
+
+    def case_clause(self, meta: Any, items: list[Any]) -> ast.Case:
+        value, *stmts = items
+        return ast.Case(value, tuple(stmts), span=self._span(meta))
+
+    def default_clause(self, meta: Any, items: list[Any]) -> ast.Case:
+        return ast.Case(None, tuple(items), span=self._span(meta))
 
     def while_stmt(self, meta: Any, items: list[Any]) -> ast.While:
         attributes, cond, body = items
@@ -405,6 +438,10 @@ class ToAst(Transformer[Token, Any]):
 
     def member(self, meta: Any, items: list[Any]) -> ast.Member:
         return ast.Member(items[0], str(items[1]), span=self._span(meta))
+
+    def method_call(self, meta: Any, items: list[Any]) -> ast.MethodCall:
+        obj, name, args = items
+        return ast.MethodCall(obj, str(name), args or (), span=self._span(meta))
 
     def index(self, meta: Any, items: list[Any]) -> ast.Index:
         return ast.Index(items[0], items[1], span=self._span(meta))

@@ -140,6 +140,8 @@ BOOL = Scalar(Kind.BOOL)
 INT = Scalar(Kind.INT)
 FLOAT = Scalar(Kind.FLOAT)
 
+# D3D10 state objects: declared with a `{ ... }` block, set by SetBlendState(...) in passes.
+STATE_OBJECTS = frozenset({"BlendState", "DepthStencilState", "RasterizerState"})
 _NUMERIC_NAME = re.compile(r"^([a-z0-9]+?)([1-4])?(?:x([1-4]))?$")
 _SAMPLER_DIMS = {
     "sampler": "",
@@ -180,6 +182,8 @@ def parse_builtin(name: str, params: tuple[str | int, ...] = ()) -> Type | None:
         return Texture(_TEXTURE_DIMS[name])
     if name in ("void", "string"):
         return VOID if name == "void" else STRING
+    if name in STATE_OBJECTS:
+        return Other(name)
     match = _NUMERIC_NAME.match(name)
     if not match or match.group(1) not in _KIND_NAMES:
         return None

@@ -14,8 +14,10 @@ from fxcompat.diagnostics import Code, Diagnostic, DiagnosticSink
 from fxcompat.effect.model import EffectModel, Pass, ShaderRef
 from fxcompat.glsl.generator import GLSL330, Naming
 from fxcompat.glsl.interface import EntryWrapper, Interface, SamplerBinding, Uniform, Varying
+from fxcompat.glsl.lower import combined_sampler_name
 from fxcompat.glsl.program import (
     choose_names,
+    combined_sampler_text,
     global_text,
     helper_text,
     reachable,
@@ -117,7 +119,9 @@ def _stage(
     generator = GLSL330(typed, naming, file_ids)
     functions = [generator.function(f) for f in parts.functions]
     globals_ = [g for s in parts.globals if (g := global_text(s, typed, generator))]
+    globals_ += combined_sampler_text(parts.texture_pairs, naming)
     _record_uniforms(model, parts.globals, naming, interface, sink)
+    _record_texture_pairs(parts.texture_pairs, naming, interface)
     wrapper = EntryWrapper(
         info,
         naming.functions.get(id(info), info.decl.name),
@@ -150,6 +154,8 @@ def _record_uniforms(
         if isinstance(symbol.type, Texture):
             continue
         glsl_name = naming.symbol(symbol)
+        if symbol.type == Sampler("STATE"):
+            continue  # a D3D10 SamplerState: bound through its texture pairs
         if _holds_struct(symbol.type):
             message = f"struct-typed parameter {symbol.name!r} is not supported yet"
             sink.error(Code.UNSUPPORTED, message, symbol.span)
@@ -160,6 +166,18 @@ def _record_uniforms(
             interface.samplers.append(SamplerBinding(symbol.name, glsl_name, texture, unit))
         else:
             interface.uniforms.append(Uniform(symbol.name, glsl_name, symbol.type))
+
+
+def _record_texture_pairs(
+    pairs: list[tuple[Symbol, Symbol]], naming: Naming, interface: Interface
+) -> None:
+    known = {(s.texture, s.sampler) for s in interface.samplers}
+    for texture, sampler in pairs:
+        if (texture.name, sampler.name) in known:
+            continue
+        glsl_name = combined_sampler_name(naming.symbol(texture), naming.symbol(sampler))
+        unit = len(interface.samplers)
+        interface.samplers.append(SamplerBinding(sampler.name, glsl_name, texture.name, unit))
 
 
 def _holds_struct(t: Type) -> bool:

@@ -194,6 +194,16 @@ class GLSL330:
     def stmt_While(self, stmt: ast.While, depth: int) -> list[str]:
         return ["    " * depth + f"while ({self.expr(stmt.cond)})", *self.nested(stmt.body, depth)]
 
+    def stmt_Switch(self, stmt: ast.Switch, depth: int) -> list[str]:
+        pad = "    " * depth
+        lines = [pad + f"switch ({self.expr(stmt.cond)})", pad + "{"]
+        for case in stmt.cases:
+            label = "default:" if case.value is None else f"case {self.expr(case.value)}:"
+            lines.append(pad + label)
+            for inner in case.stmts:
+                lines.extend(self.stmt(inner, depth + 1))
+        return [*lines, pad + "}"]
+
     def stmt_DoWhile(self, stmt: ast.DoWhile, depth: int) -> list[str]:
         body = self.nested(stmt.body, depth)
         return ["    " * depth + "do", *body, "    " * depth + f"while ({self.expr(stmt.cond)});"]
@@ -324,6 +334,8 @@ def lower_node(node: Any, typed: TypedModule, naming: Naming) -> Any:
         return lower.lower_conditional(node, typed)
     if isinstance(node, ast.Member):
         return lower.lower_member(node, typed)
+    if isinstance(node, ast.MethodCall):
+        return lower.lower_method(node, typed, naming.symbols)
     return None
 
 

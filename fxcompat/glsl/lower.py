@@ -258,6 +258,36 @@ def lower_mul(expr: ast.Call, typed: TypedModule) -> Any:
     return GlslOp("*", b, a, span=expr.span)
 
 
+# ---- D3D10 texture methods
+
+_METHOD_GLSL = {
+    "Sample": "texture",
+    "SampleLevel": "textureLod",
+    "SampleBias": "texture",
+    "SampleGrad": "textureGrad",
+}
+
+
+def combined_sampler_name(texture: str, sampler: str) -> str:
+    """GLSL has combined samplers only: D3D10's `T.Sample(S, ...)` reads `fx_T_S`."""
+    return f"fx_{texture}_{sampler}"
+
+
+def lower_method(expr: ast.MethodCall, typed: TypedModule, names: dict[int, str]) -> Any:
+    """`T.Sample(S, uv)` -> `texture(fx_T_S, uv)` (the checker made T and S plain names).
+
+    `names` maps symbol ids to their GLSL names.
+    """
+    texture, sampler = typed.symbol_of(expr.obj), typed.symbol_of(expr.args[0])
+    assert texture is not None and sampler is not None
+    combined = combined_sampler_name(
+        names.get(id(texture), texture.name), names.get(id(sampler), sampler.name)
+    )
+    return GlslCall(
+        _METHOD_GLSL[expr.name], (GlslLiteral(combined), *expr.args[1:]), span=expr.span
+    )
+
+
 # ---- operators and members -------------------------------------------------------------------
 
 _VECTOR_COMPARE = {

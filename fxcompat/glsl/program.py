@@ -13,7 +13,7 @@ from typing import Any
 
 from fxcompat import ast
 from fxcompat.glsl.generator import GLSL330, Naming
-from fxcompat.glsl.lower import array_suffix, glsl_type
+from fxcompat.glsl.lower import array_suffix, combined_sampler_name, glsl_type
 from fxcompat.glsl.names import needs_rename, safe_name
 from fxcompat.typecheck import FunctionInfo, SymbolKind, TypedModule, UserCall
 from fxcompat.typecheck.scope import Symbol
@@ -72,6 +72,8 @@ class StageParts:
     globals: list[Symbol] = field(default_factory=list)
     structs: list[Struct] = field(default_factory=list)
     locals: list[Symbol] = field(default_factory=list)
+    # D3D10 (texture, sampler) pairs read by `T.Sample(S, ...)`, each a GLSL combined sampler.
+    texture_pairs: list[tuple[Symbol, Symbol]] = field(default_factory=list)
 
 
 def reachable(typed: TypedModule, entry: FunctionInfo) -> StageParts:
@@ -89,6 +91,8 @@ def reachable(typed: TypedModule, entry: FunctionInfo) -> StageParts:
                 target = typed.call_target(node)
                 if isinstance(target, UserCall):
                     visit_function(target.function)
+            if isinstance(node, ast.MethodCall):
+                add_pair(node)
             symbol = typed.symbol_of(node) if isinstance(node, ast.Name | ast.VarDecl) else None
             if symbol is not None and id(symbol) not in seen_symbols:
                 seen_symbols.add(id(symbol))
@@ -96,6 +100,12 @@ def reachable(typed: TypedModule, entry: FunctionInfo) -> StageParts:
                 if symbol.kind in (SymbolKind.LOCAL, SymbolKind.GLOBAL, SymbolKind.STATIC):
                     target_list.append(symbol)
         parts.functions.append(info)
+
+    def add_pair(node: ast.MethodCall) -> None:
+        texture, sampler = typed.symbol_of(node.obj), typed.symbol_of(node.args[0])
+        assert texture is not None and sampler is not None
+        if all(t is not texture or s is not sampler for t, s in parts.texture_pairs):
+            parts.texture_pairs.append((texture, sampler))
 
     visit_function(entry)
     order = {name: i for i, name in enumerate(typed.global_decls)}
@@ -170,14 +180,27 @@ def global_text(symbol: Symbol, typed: TypedModule, generator: GLSL330) -> str |
     """The GLSL declaration of a global the stage uses (textures have none)."""
     name = generator.naming.symbol(symbol)
     declaration = generator.declaration(symbol.type, name)
-    if isinstance(symbol.type, Texture):
-        return None
+    if isinstance(symbol.type, Texture) or symbol.type == Sampler("STATE"):
+        return None  # D3D10 textures and samplers exist in GLSL only as combined samplers
     if symbol.kind is SymbolKind.GLOBAL or isinstance(symbol.type, Sampler):
         return f"uniform {declaration};"
     decl = typed.global_decls[symbol.name]
     if decl.init is None or isinstance(decl.init, ast.SamplerStateBlock):
         return f"{declaration};"
     return f"{declaration} = {generator.initializer(symbol.type, decl.init)};"
+
+
+def combined_sampler_text(pairs: list[tuple[Symbol, Symbol]], naming: Naming) -> list[str]:
+    """`uniform samplerXD fx_T_S;` for each D3D10 texture/sampler pair a stage reads."""
+    lines = []
+    for texture, sampler in pairs:
+        name = combined_sampler_name(naming.symbol(texture), naming.symbol(sampler))
+        lines.append(f"uniform {glsl_type(Sampler(_dim(texture.type)))} {name};")
+    return lines
+
+
+def _dim(t: Type) -> str:
+    return t.dim if isinstance(t, Texture) else "2D"
 
 
 def helper_text(body: str) -> list[str]:

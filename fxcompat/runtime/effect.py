@@ -304,10 +304,11 @@ def upload_texture(ctx: Any, data: TextureData | None) -> Any:
     levels = data.levels if data is not None else (_BLACK,)
     base = levels[0]
     texture = ctx.texture((base.shape[1], base.shape[0]), 4, np.ascontiguousarray(base).tobytes())
-    if len(levels) > 1:
-        texture.build_mipmaps(0, len(levels) - 1)  # allocates the chain; our levels overwrite it
-        for index, level in enumerate(levels[1:], start=1):
-            texture.write(np.ascontiguousarray(level).tobytes(), level=index)
+    # Sets the base and max level too, so a texture with fewer levels than a full chain is
+    # complete (GL samples an incomplete texture as black under a mipmap filter).
+    texture.build_mipmaps(0, len(levels) - 1)
+    for index, level in enumerate(levels[1:], start=1):
+        texture.write(np.ascontiguousarray(level).tobytes(), level=index)
     return texture
 
 

@@ -28,9 +28,11 @@ from fxcompat.types import (
     Kind,
     Matrix,
     Other,
+    Sampler,
     Scalar,
     Struct,
     StructField,
+    Texture,
     Type,
     Vector,
     is_numeric,
@@ -149,6 +151,9 @@ class Checker:
             return dataclasses.replace(decl, decls=tuple(self.check_global(d) for d in decl.decls))
         elif isinstance(decl, ast.FunctionDecl):
             return self.check_function(decl)
+        elif isinstance(decl, ast.CBufferDecl):
+            members = tuple(self.check_decl(d) for d in decl.decls)
+            return dataclasses.replace(decl, decls=members)
         return decl
 
     def declare_struct(self, decl: ast.StructDecl) -> None:
@@ -290,6 +295,26 @@ class Checker:
     def stmt_While(self, stmt: ast.While, scope: Scope) -> ast.While:
         cond = self.condition(stmt.cond)
         return dataclasses.replace(stmt, cond=cond, body=self.stmt(stmt.body, scope.child()))
+
+    def stmt_Switch(self, stmt: ast.Switch, scope: Scope) -> ast.Switch:
+        cond, t = self.expr(stmt.cond)
+        if t != ERROR and not (
+            isinstance(t, Scalar) and t.kind in (Kind.INT, Kind.UINT, Kind.BOOL)
+        ):
+            self.sink.error(
+                Code.TYPE_MISMATCH, f"switch needs an integer, not '{t}'", stmt.cond.span
+            )
+        elif t != ERROR and t != INT:
+            cond = self.convert(cond, t, INT, "switch")
+        inner = scope.child()
+        cases = []
+        for case in stmt.cases:
+            if case.value is not None and _constant_index(case.value) is None:
+                self.sink.error(Code.TYPE_MISMATCH, "a case label must be an integer constant",
+                                case.value.span)  # fmt: skip
+            stmts = tuple(self.stmt(s, inner) for s in case.stmts)
+            cases.append(dataclasses.replace(case, stmts=stmts))
+        return dataclasses.replace(stmt, cond=cond, cases=tuple(cases))
 
     def stmt_DoWhile(self, stmt: ast.DoWhile, scope: Scope) -> ast.DoWhile:
         body = self.stmt(stmt.body, scope.child())
@@ -489,6 +514,9 @@ class Checker:
             return dataclasses.replace(expr, args=tuple(args)), ERROR
         if expr.callee in self.functions:
             return self.user_call(expr, args, types)
+        if expr.callee in self.typedefs:  # `T(...)` of a typedef'd type is a constructor
+            spec = ast.TypeSpec(expr.callee, span=expr.span)
+            return self.expr_Constructor(ast.Constructor(spec, tuple(expr.args), span=expr.span))
         if expr.callee in INTRINSICS:
             return self.intrinsic_call(expr, INTRINSICS[expr.callee], args, types)
         if expr.callee in UNSUPPORTED:
@@ -500,6 +528,40 @@ class Checker:
         else:
             self.sink.error(Code.UNDECLARED, f"undeclared identifier {expr.callee!r}", expr.span)
         return dataclasses.replace(expr, args=tuple(args)), ERROR
+
+    def expr_MethodCall(self, expr: ast.MethodCall) -> tuple[Any, Type]:
+        """D3D10 texture methods: T.Sample(S, uv), SampleLevel, SampleBias, SampleGrad."""
+        obj, t = self.expr(expr.obj)
+        checked = [self.expr(a) for a in expr.args]
+        new = dataclasses.replace(expr, obj=obj, args=tuple(a for a, _ in checked))
+        if t == ERROR or ERROR in (at for _, at in checked):
+            return new, ERROR
+        method = TEXTURE_METHODS.get(expr.name)
+        if not isinstance(t, Texture) or method is None:
+            self.sink.error(Code.UNSUPPORTED, f"method {expr.name!r} on '{t}' is not supported",
+                            expr.span)  # fmt: skip
+            return new, ERROR
+        coords = _texture_coordinates(t)
+        params = [Sampler("STATE"), *(coords if p == "uv" else FLOAT for p in method)]
+        if len(checked) != len(params):
+            self.sink.error(Code.NO_MATCHING_OVERLOAD,
+                            f"{expr.name} takes {len(params)} arguments, not {len(checked)}",
+                            expr.span)  # fmt: skip
+            return new, ERROR
+        sampler_type = checked[0][1]
+        if not (isinstance(expr.obj, ast.Name) and isinstance(expr.args[0], ast.Name)):
+            self.sink.error(Code.UNSUPPORTED, f"{expr.name}: the texture and the sampler must be "
+                            "effect parameters named directly", expr.span)  # fmt: skip
+            return new, ERROR
+        if not isinstance(sampler_type, Sampler):
+            self.sink.error(Code.TYPE_MISMATCH, f"{expr.name} needs a SamplerState first, not "
+                            f"'{sampler_type}'", expr.args[0].span)  # fmt: skip
+            return new, ERROR
+        args = [checked[0][0]] + [
+            self.convert(a, at, p, f"argument of {expr.name!r}")
+            for (a, at), p in zip(checked[1:], params[1:], strict=True)
+        ]
+        return dataclasses.replace(new, args=tuple(args)), Vector(Kind.FLOAT, 4)
 
     def intrinsic_call(
         self, expr: ast.Call, intrinsic: Intrinsic, args: list[Any], types: list[Type]
@@ -552,6 +614,20 @@ class Checker:
         if symbol is None or symbol.const or symbol.kind is SymbolKind.GLOBAL:
             what = "a uniform parameter" if symbol and symbol.kind is SymbolKind.GLOBAL else "this"
             self.sink.error(Code.NOT_LVALUE, f"cannot assign to {what} (not an l-value)", expr.span)
+
+
+# D3D10 texture methods: parameters after the SamplerState ('uv' = the texture's coordinates).
+TEXTURE_METHODS: dict[str, tuple[str, ...]] = {
+    "Sample": ("uv",),
+    "SampleLevel": ("uv", "lod"),
+    "SampleBias": ("uv", "bias"),
+    "SampleGrad": ("uv", "uv", "uv"),
+}
+
+
+def _texture_coordinates(t: Texture) -> Type:
+    size = {"1D": 1, "2D": 2, "3D": 3, "CUBE": 3}.get(t.dim, 2)
+    return Vector(Kind.FLOAT, size) if size > 1 else FLOAT
 
 
 def _constant_index(expr: Any) -> int | None:
