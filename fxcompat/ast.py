@@ -248,9 +248,11 @@ class Annotation:
 
 @dataclass(frozen=True, slots=True)
 class Register:
-    # : register(space, slot[index]) or : packoffset(c0.x); kept for the effect model.
+    # : register(space, slot[index]) or : packoffset(c0.x): kind is 'register'/'packoffset',
+    # args the names ('vs', 'c15' / 'c0', 'x'), index the optional [n]; for the effect model.
     kind: str
     args: tuple[str, ...]
+    index: int | None = None
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 

@@ -215,8 +215,10 @@ class ToAst(Transformer[Token, Any]):
 
     def register(self, meta: Any, items: list[Any]) -> ast.Register:
         kind = str(items[0])
-        args = tuple(str(i) for i in items[1:] if i is not None)
-        return ast.Register(kind, args, span=self._span(meta))
+        names = tuple(str(i) for i in items[1:] if isinstance(i, Token) and i.type == "IDENT")
+        numbers = [i for i in items[1:] if isinstance(i, Token) and i.type == "INT"]
+        index = self._int_value(str(numbers[0]), meta) if numbers else None
+        return ast.Register(kind, names, index, span=self._span(meta))
 
     def init_list(self, meta: Any, items: list[Any]) -> ast.InitList:
         return ast.InitList(tuple(i for i in items if i is not None), span=self._span(meta))
@@ -239,7 +241,8 @@ class ToAst(Transformer[Token, Any]):
     def function_decl(self, meta: Any, items: list[Any]) -> ast.FunctionDecl:
         storage = _tokens(tuple(items), "STORAGE_CLASS", "TYPE_MODIFIER")
         rest = [i for i in items if not (isinstance(i, Token) and i.type != "IDENT")]
-        return_type, name, params, semantic, body = rest
+        return_type, name, params, semantic, *body_or_none = rest
+        body = body_or_none[0] if body_or_none else None  # a forward declaration has none
         return ast.FunctionDecl(
             storage, return_type, str(name), params or (), semantic, body, span=self._span(meta)
         )
