@@ -40,10 +40,12 @@ texture T; sampler2D S0 : register(s0) = sampler_state { Texture = <T>; AddressU
 Texture2D T2; SamplerState S1 { Filter = MIN_MAG_MIP_LINEAR; };
 S f(in S s, uniform int n = 3, out float o : COLOR1) {
     S r = (S)0; o = 0x1F + 017;
-    [unroll] for (int i = 0, j = 1; i < n; i++, j--) { r.p += s.p * k[i] * -j; if (i > 1) break; else continue; }
+    [unroll] for (int i = 0, j = 1; i < n; i++, j--)
+    { r.p += s.p * k[i] * -j; if (i > 1) break; else continue; }
     while (n > 0) n -= 1;
     do { r.t.xy = s.t.yx; } while (false);
-    switch (n) { case 1: r.p = T2.Sample(S1, r.t) * M._m01; break; default: r.p.x = !(n == 2) ? 1 : 2; }
+    switch (n) { case 1: r.p = T2.Sample(S1, r.t) * M._m01; break;
+                 default: r.p.x = !(n == 2) ? 1 : 2; }
     if (n) if (n > 1) discard; else return r;
     return r;
 }
