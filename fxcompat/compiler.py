@@ -13,7 +13,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from fxcompat.diagnostics import Diagnostic, DiagnosticSink
+from fxcompat.diagnostics import Code, Diagnostic, DiagnosticSink, FxError
 from fxcompat.effect import EffectModel, build
 from fxcompat.glsl import Translation, translate_effect
 from fxcompat.parse import parse
@@ -39,6 +39,19 @@ def compile_effect(
     include_dirs: Sequence[str | os.PathLike[str]] = (),
 ) -> CompiledEffect:
     """Run every front-end stage on the effect at `path`; raises FxError on errors."""
+    try:
+        return _compile(path, defines, include_dirs)
+    except RecursionError:
+        # Backstop for every stage: a tree too deep for Python's stack is the input's fault.
+        message = "the effect nests expressions or statements too deeply to process"
+        raise FxError.at(Code.SYNTAX, message) from None
+
+
+def _compile(
+    path: str | os.PathLike[str],
+    defines: Mapping[str, str] | None,
+    include_dirs: Sequence[str | os.PathLike[str]],
+) -> CompiledEffect:
     timings: dict[str, float] = {}
     start = time.perf_counter()
 

@@ -11,6 +11,8 @@ import functools
 import re
 from typing import TYPE_CHECKING, Any
 
+import numpy as np
+import numpy.typing as npt
 from lark import Lark, Token, Transformer, Tree, v_args
 from lark.exceptions import (
     UnexpectedCharacters,
@@ -61,21 +63,140 @@ def _parser() -> Lark:
     )
 
 
+MAX_SOURCE_CHARS = 1 << 20  # course effects are tens of KB; a bigger input is a mistake
+MAX_NESTING = 256  # brackets; deeper trees would exhaust Python's stack in later stages
+MAX_SYNTAX_ERRORS = 10
+
+
 def parse(pre: Preprocessed) -> ast.Module:
-    """Parse preprocessed text into a Module; raises FxError (X3000) on a syntax error."""
-    parser = _parser()
-    try:
-        tree = parser.parse(pre.text)
-    except UnexpectedInput as exc:
-        raise _syntax_error(exc, pre) from None
+    """Parse preprocessed text into a Module; raises FxError (X3000) on syntax errors.
+
+    After a syntax error the parser recovers where it can (a missing ';' is assumed, or the
+    rest of the statement skipped) and goes on, so one run reports up to MAX_SYNTAX_ERRORS.
+    """
+    _check_size(pre)
+    tree, errors = _parse_recovering(pre)
+    if errors:
+        raise FxError(d for e in errors for d in e.diagnostics)
     try:
         module = ToAst(pre.line_map).transform(tree)
     except VisitError as exc:  # lark wraps what a transformer method raises
         if isinstance(exc.orig_exc, FxError):
             raise exc.orig_exc from None
         raise
+    except RecursionError:
+        raise _too_deep(pre) from None
     assert isinstance(module, ast.Module)
     return module
+
+
+def _check_size(pre: Preprocessed) -> None:
+    first = pre.line_map.span(1, 1)
+    if len(pre.text) > MAX_SOURCE_CHARS:
+        message = (
+            f"the effect is {len(pre.text) // 1024} KiB after preprocessing; fxcompat reads at "
+            f"most {MAX_SOURCE_CHARS // 1024} KiB"
+        )
+        raise FxError.at(Code.SYNTAX, message, first)
+    depth = _bracket_depths(pre.text)
+    if depth.size and depth.max() > MAX_NESTING:
+        offset = int(np.argmax(depth > MAX_NESTING))
+        line = pre.text.count("\n", 0, offset) + 1
+        col = offset - (pre.text.rfind("\n", 0, offset) + 1) + 1
+        message = f"brackets nested deeper than {MAX_NESTING} levels"
+        raise FxError.at(Code.SYNTAX, message, pre.line_map.span(line, col))
+
+
+def _bracket_depths(text: str) -> npt.NDArray[np.int64]:
+    """Running nesting depth of ( [ { at every character (vectorized; inputs can be large)."""
+    codes = np.frombuffer(text.encode("latin-1", "replace"), dtype=np.uint8)
+    steps = np.isin(codes, _OPENERS).astype(np.int64) - np.isin(codes, _CLOSERS)
+    return np.cumsum(steps)
+
+
+_OPENERS = np.frombuffer(b"([{", dtype=np.uint8)
+_CLOSERS = np.frombuffer(b")]}", dtype=np.uint8)
+
+
+def _too_deep(pre: Preprocessed) -> FxError:
+    return FxError.at(Code.SYNTAX, "an expression is nested too deeply to process",
+                      pre.line_map.span(1, 1))  # fmt: skip
+
+
+def _parse_recovering(pre: Preprocessed) -> tuple[Any, list[FxError]]:
+    parser = _parser()
+    text: str | None = pre.text
+    errors: list[FxError] = []
+    while text is not None:
+        try:
+            return parser.parse(text), errors
+        except UnexpectedInput as exc:
+            errors.append(_syntax_error(exc, pre))
+            text = _recovered(parser, text, exc) if len(errors) < MAX_SYNTAX_ERRORS else None
+    return None, errors
+
+
+def _recovered(parser: Lark, text: str, exc: UnexpectedInput) -> str | None:
+    """`text` repaired past the error at `exc`, or None when no repair gets further.
+
+    Repairs keep every character offset, so later errors keep their positions: a ';' put in
+    the whitespace before the offending token (a missing semicolon), the rest of the statement
+    blanked, or the whole statement blanked. The repair whose next parse fails furthest on (or
+    succeeds) wins; one that fails no later than this error is no repair.
+    """
+    pos = _error_offset(exc, text)
+    if pos is None:
+        return None
+    candidates = []
+    if pos > 0 and text[pos - 1] in " \t\n" and not isinstance(exc, UnexpectedCharacters):
+        candidates.append(text[: pos - 1] + ";" + text[pos:])
+    end = _statement_end(text, pos)
+    if end is not None:
+        start = max(text.rfind(c, 0, pos) for c in ";{}") + 1
+        spans = [(pos, end), (start, end)]
+        if text[end - 1] == ";":
+            spans.append((pos, end - 1))  # keep the ';': `return @;` -> `return  ;`
+        for begin, stop in spans:
+            candidates.append(text[:begin] + _blank(text[begin:stop]) + text[stop:])
+    best, best_reach = None, float(pos)
+    for candidate in candidates:
+        reach = _reach(parser, candidate)
+        if reach > best_reach:
+            best, best_reach = candidate, reach
+    return best
+
+
+def _error_offset(exc: UnexpectedInput, text: str) -> int | None:
+    if isinstance(exc, UnexpectedToken) and exc.token.type != "$END":
+        return int(exc.token.start_pos or 0)
+    if isinstance(exc, UnexpectedCharacters):
+        return int(exc.pos_in_stream or 0)
+    return None
+
+
+def _statement_end(text: str, pos: int) -> int | None:
+    """Offset just past the ';' ending the statement at `pos` (not crossing braces)."""
+    for offset in range(pos, len(text)):
+        char = text[offset]
+        if char == ";":
+            return offset + 1
+        if char in "{}" and offset > pos:
+            return offset
+    return None
+
+
+def _blank(chunk: str) -> str:
+    return "".join(c if c == "\n" else " " for c in chunk)
+
+
+def _reach(parser: Lark, text: str) -> float:
+    """How far `text` parses: the offset of its first error, or infinity if it parses."""
+    try:
+        parser.parse(text)
+    except UnexpectedInput as exc:
+        offset = _error_offset(exc, text)
+        return -1.0 if offset is None else float(offset)
+    return float("inf")
 
 
 def _syntax_error(exc: UnexpectedInput, pre: Preprocessed) -> FxError:

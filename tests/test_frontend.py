@@ -242,3 +242,44 @@ def test_increment_compound_assignment_and_casts_lex_apart_from_binary_operators
     assert isinstance(stmts[4].decls[0].init, ast.Cast)
     ret = stmts[5].value
     assert isinstance(ret, ast.BinaryOp) and isinstance(ret.left, ast.Cast)
+
+
+def test_several_syntax_errors_are_reported_in_one_run() -> None:
+    source = (
+        "float4 PS() : COLOR0\n{\n    float4 c = float4(1, 0, 0, 1)\n    return c;\n}\n"
+        "float g() { return 1 }\n"
+        "float h() { float x = ; return x; }\n"
+    )
+    with pytest.raises(FxError) as info:
+        module(source)
+    where = [(d.span.line, d.span.col) for d in info.value.diagnostics]  # type: ignore[union-attr]
+    assert where == [(4, 5), (6, 22), (7, 23)]
+    assert all(d.code is Code.SYNTAX for d in info.value.diagnostics)
+
+
+def test_recovery_does_not_invent_errors_after_a_bad_character() -> None:
+    with pytest.raises(FxError) as info:
+        module("float f() { return @; }\nfloat g() { return 2; }\n")
+    assert len(info.value.diagnostics) == 1
+
+
+def test_ten_thousand_nested_parentheses_are_a_located_error_quickly() -> None:
+    import time
+
+    source = "float4 x = " + "(" * 10_000 + "1" + ")" * 10_000 + ";\n"
+    start = time.perf_counter()
+    with pytest.raises(FxError, match="nested deeper than 256 levels") as info:
+        module(source)
+    assert time.perf_counter() - start < 1.0
+    assert info.value.diagnostics[0].span.col == 12 + 256  # type: ignore[union-attr]
+
+
+def test_a_very_long_operator_chain_is_an_error_not_a_recursion_crash() -> None:
+    source = "float f(float a) { return " + " + ".join(["a"] * 30_000) + "; }\n"
+    with pytest.raises(FxError, match="nested too deeply"):
+        typed(source)
+
+
+def test_an_oversized_effect_is_refused() -> None:
+    with pytest.raises(FxError, match="fxcompat reads at most 1024 KiB"):
+        module("float x;\n" * 150_000)

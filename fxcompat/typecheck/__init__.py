@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from fxcompat import ast
-from fxcompat.diagnostics import Diagnostic, FxError, Severity
+from fxcompat.diagnostics import Code, Diagnostic, FxError, Severity
 from fxcompat.typecheck.checker import (
     ERROR,
     Checker,
@@ -61,7 +61,12 @@ class TypedModule:
 def check(module: ast.Module) -> TypedModule:
     """Type-check `module`; raises FxError carrying every error found (warnings kept)."""
     checker = Checker()
-    rewritten = checker.check_module(module)
+    try:
+        rewritten = checker.check_module(module)
+    except RecursionError:
+        # A chain of thousands of operators nests the tree deeper than Python's stack.
+        raise FxError.at(Code.SYNTAX, "an expression is nested too deeply to process",
+                         module.span) from None  # fmt: skip
     errors = [d for d in checker.sink.items if d.severity is Severity.ERROR]
     if errors:
         raise FxError(errors)
