@@ -37,7 +37,7 @@ bench: setup
 	$(BIN)/python bench/translate.py
 
 fuzz: setup
-	$(BIN)/python -m tests.fuzzing --seed 1 --count 5000
+	$(BIN)/python -m tests.fuzzing --seed 1 --count 20000
 
 setup: system-packages $(STAMP)
 

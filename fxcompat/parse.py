@@ -66,6 +66,7 @@ def _parser() -> Lark:
 MAX_SOURCE_CHARS = 1 << 20  # course effects are tens of KB; a bigger input is a mistake
 MAX_NESTING = 256  # brackets; deeper trees would exhaust Python's stack in later stages
 MAX_SYNTAX_ERRORS = 10
+MAX_RECOVERY_PARSES = 8  # trial parses spent on recovery per file: keeps bad input fast
 
 
 def parse(pre: Preprocessed) -> ast.Module:
@@ -127,42 +128,50 @@ def _parse_recovering(pre: Preprocessed) -> tuple[Any, list[FxError]]:
     parser = _parser()
     text: str | None = pre.text
     errors: list[FxError] = []
+    budget = [MAX_RECOVERY_PARSES]
     while text is not None:
         try:
             return parser.parse(text), errors
         except UnexpectedInput as exc:
             errors.append(_syntax_error(exc, pre))
-            text = _recovered(parser, text, exc) if len(errors) < MAX_SYNTAX_ERRORS else None
+            more = len(errors) < MAX_SYNTAX_ERRORS
+            text = _recovered(parser, text, exc, budget) if more else None
     return None, errors
 
 
-def _recovered(parser: Lark, text: str, exc: UnexpectedInput) -> str | None:
+def _recovered(parser: Lark, text: str, exc: UnexpectedInput, budget: list[int]) -> str | None:
     """`text` repaired past the error at `exc`, or None when no repair gets further.
 
     Repairs keep every character offset, so later errors keep their positions: a ';' put in
     the whitespace before the offending token (a missing semicolon), the rest of the statement
-    blanked, or the whole statement blanked. The repair whose next parse fails furthest on (or
-    succeeds) wins; one that fails no later than this error is no repair.
+    blanked, or the whole statement blanked. The first repair whose next parse gets past the
+    statement wins, else the one that gets furthest; one that fails no later than this error is
+    no repair. `budget` (a one-item list, shared across a file) bounds the trial parses.
     """
     pos = _error_offset(exc, text)
     if pos is None:
         return None
-    candidates = []
-    if pos > 0 and text[pos - 1] in " \t\n" and not isinstance(exc, UnexpectedCharacters):
-        candidates.append(text[: pos - 1] + ";" + text[pos:])
     end = _statement_end(text, pos)
+    candidates = []
+    if end is not None and text[end - 1] == ";":
+        candidates.append(_blanked(text, pos, end - 1))  # keep the ';': `return @;`
+    if pos > 0 and text[pos - 1] in " \t\n" and not isinstance(exc, UnexpectedCharacters):
+        candidates.append(text[: pos - 1] + ";" + text[pos:])  # a missing ';'
     if end is not None:
         start = max(text.rfind(c, 0, pos) for c in ";{}") + 1
-        spans = [(pos, end), (start, end)]
-        if text[end - 1] == ";":
-            spans.append((pos, end - 1))  # keep the ';': `return @;` -> `return  ;`
-        for begin, stop in spans:
-            candidates.append(text[:begin] + _blank(text[begin:stop]) + text[stop:])
+        candidates += [_blanked(text, pos, end), _blanked(text, start, end)]
+    # Good enough: the parser got through the statement after the repaired one.
+    enough = _statement_end(text, end) if end is not None else None
     best, best_reach = None, float(pos)
     for candidate in candidates:
+        if budget[0] <= 0:
+            break
+        budget[0] -= 1
         reach = _reach(parser, candidate)
         if reach > best_reach:
             best, best_reach = candidate, reach
+        if best_reach == float("inf") or (enough is not None and best_reach > enough):
+            break
     return best
 
 
@@ -185,8 +194,9 @@ def _statement_end(text: str, pos: int) -> int | None:
     return None
 
 
-def _blank(chunk: str) -> str:
-    return "".join(c if c == "\n" else " " for c in chunk)
+def _blanked(text: str, begin: int, stop: int) -> str:
+    """`text` with [begin, stop) turned to spaces, newlines kept (offsets do not move)."""
+    return text[:begin] + "".join(c if c == "\n" else " " for c in text[begin:stop]) + text[stop:]
 
 
 def _reach(parser: Lark, text: str) -> float:

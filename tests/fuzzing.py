@@ -11,6 +11,7 @@ import argparse
 import random
 import re
 import tempfile
+import time
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -28,42 +29,55 @@ class FuzzResult:
     accepted: int = 0  # mutants that compiled, and whose GLSL the driver accepted
     crashes: list[str] = field(default_factory=list)  # Python exceptions: bugs
     driver_rejects: list[str] = field(default_factory=list)  # checked HLSL, bad GLSL: bugs
+    slowest: float = 0.0  # seconds, the longest a single mutant took
 
 
 def mutants(source: str, seed: int, count: int) -> list[str]:
-    """`count` copies of `source`, each with 1-3 tokens deleted, inserted or replaced."""
+    """`count` copies of `source`, each with 1-3 token edits: deletion, duplication, a swap of
+    neighbours, replacement by another token of the file, or truncation."""
     tokens = TOKEN.findall(source)
     rng = random.Random(seed)
-    out = []
-    for _ in range(count):
-        mutated = list(tokens)
-        for _ in range(rng.randint(1, 3)):
-            k = rng.randrange(len(mutated))
-            roll = rng.random()
-            if roll < 0.4:
-                del mutated[k]
-            elif roll < 0.7:
-                mutated.insert(k, rng.choice(tokens))
-            else:
-                mutated[k] = rng.choice(tokens)
-        out.append("".join(mutated))
-    return out
+    return ["".join(_mutate(list(tokens), tokens, rng)) for _ in range(count)]
 
 
-def fuzz(source: str, seed: int, count: int, ctx: Any = None) -> FuzzResult:
+def _mutate(mutated: list[str], pool: list[str], rng: random.Random) -> list[str]:
+    for _ in range(rng.randint(1, 3)):
+        if len(mutated) < 2:
+            break
+        k = rng.randrange(len(mutated) - 1)
+        roll = rng.random()
+        if roll < 0.3:
+            del mutated[k]
+        elif roll < 0.5:
+            mutated.insert(k, mutated[k])
+        elif roll < 0.7:
+            mutated[k], mutated[k + 1] = mutated[k + 1], mutated[k]
+        elif roll < 0.9:
+            mutated[k] = rng.choice(pool)
+        else:
+            del mutated[k:]
+    return mutated
+
+
+def fuzz(
+    source: str, seed: int, count: int, ctx: Any = None, include_dirs: tuple[Path, ...] = ()
+) -> FuzzResult:
     result = FuzzResult()
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "mutant.fx"
         for text in mutants(source, seed, count):
             path.write_text(text, encoding="utf-8")
+            start = time.perf_counter()
             try:
-                compiled = compile_effect(path)
+                compiled = compile_effect(path, include_dirs=include_dirs)
             except FxError:
                 result.rejected += 1
                 continue
             except Exception as exc:  # a crash is what this harness exists to find
                 result.crashes.append(f"{exc!r}\n{text}")
                 continue
+            finally:
+                result.slowest = max(result.slowest, time.perf_counter() - start)
             if ctx is not None:
                 _check_driver(ctx, compiled, text, result)
             result.accepted += 1
@@ -78,18 +92,46 @@ def _check_driver(ctx: Any, compiled: Any, text: str, result: FuzzResult) -> Non
             result.driver_rejects.append(f"{exc}\n{text}")
 
 
+def corpus_cases() -> list[Path]:
+    """Every valid corpus effect (the fuzzing seeds), sorted."""
+    corpus = ROOT / "tests" / "corpus"
+    return sorted(p for p in corpus.glob("**/*.fx") if ".invalid." not in p.name)
+
+
+def area_of(path: Path) -> Path:
+    corpus = ROOT / "tests" / "corpus"
+    return corpus / path.relative_to(corpus).parts[0] if corpus in path.parents else path.parent
+
+
+def fuzz_corpus(total: int, seed: int, ctx: Any = None) -> FuzzResult:
+    """About `total` mutants spread evenly over the corpus cases and NormalMap.fx."""
+    cases = [ROOT / "effects" / "NormalMap.fx", *corpus_cases()]
+    per_case = max(1, total // len(cases))
+    merged = FuzzResult()
+    for index, case in enumerate(cases):
+        source = case.read_text(encoding="utf-8")
+        result = fuzz(source, seed + index, per_case, ctx, (area_of(case), case.parent))
+        merged.rejected += result.rejected
+        merged.accepted += result.accepted
+        merged.crashes += [f"{case.name}: {c}" for c in result.crashes]
+        merged.driver_rejects += [f"{case.name}: {c}" for c in result.driver_rejects]
+        merged.slowest = max(merged.slowest, result.slowest)
+    return merged
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--seed", type=int, default=1)
-    parser.add_argument("--count", type=int, default=3000)
-    parser.add_argument("--effect", type=Path, default=ROOT / "effects" / "NormalMap.fx")
+    parser.add_argument("--count", type=int, default=20000, help="mutants in all")
     args = parser.parse_args()
     from fxcompat.runtime import shared_context
 
-    result = fuzz(args.effect.read_text(encoding="utf-8"), args.seed, args.count, shared_context())
+    result = fuzz_corpus(args.count, args.seed, shared_context())
     print(
-        f"{args.count} mutants: {result.rejected} rejected with FxError, {result.accepted} "
-        f"compiled, {len(result.crashes)} crashes, {len(result.driver_rejects)} driver rejects"
+        f"{result.rejected + result.accepted + len(result.crashes)} mutants: "
+        f"{result.rejected} rejected with FxError, {result.accepted} compiled, "
+        f"{len(result.crashes)} crashes, {len(result.driver_rejects)} driver rejects, "
+        f"slowest {result.slowest * 1000:.0f} ms"
     )
     for report in result.crashes[:5] + result.driver_rejects[:5]:
         print("----\n" + report[:2000])

@@ -13,7 +13,7 @@ from fxcompat.preprocess import preprocess
 from fxcompat.source import SourceFile
 from fxcompat.typecheck import check
 from tests.conftest import ROOT
-from tests.fuzzing import fuzz
+from tests.fuzzing import fuzz, fuzz_corpus
 
 
 def test_mutated_normalmap_never_crashes_and_never_emits_bad_glsl(ctx: Any) -> None:
@@ -22,6 +22,14 @@ def test_mutated_normalmap_never_crashes_and_never_emits_bad_glsl(ctx: Any) -> N
     assert result.crashes == []
     assert result.driver_rejects == []
     assert result.rejected > 20 and result.accepted > 5  # both outcomes are exercised
+
+
+def test_two_thousand_corpus_mutants_end_in_an_effect_or_an_fxerror(ctx: Any) -> None:
+    result = fuzz_corpus(total=2000, seed=7, ctx=ctx)
+    assert result.rejected + result.accepted >= 1900
+    assert result.crashes == []
+    assert result.driver_rejects == []
+    assert result.slowest < 1.0
 
 
 def diagnostics_of(text: str) -> list[tuple[str, str]]:
@@ -99,3 +107,24 @@ def test_struct_parameters_are_reported_unsupported_not_left_zero(tmp_path: Any)
     with pytest.raises(FxError, match="struct-typed parameter 'Sun' is not supported yet") as info:
         compile_effect(path)
     assert info.value.diagnostics[0].span.line == 2  # type: ignore[union-attr]
+
+
+def test_a_prototype_is_completed_by_its_later_definition(tmp_path: Any) -> None:
+    from fxcompat.compiler import compile_effect
+
+    path = tmp_path / "prototype.fx"
+    path.write_text(
+        "float Tone(float x);\n"
+        "float4 VS(float4 p : POSITION0) : POSITION0 { return p * Tone(0.5); }\n"
+        "float Tone(float x) { return x * x; }\n"
+        "float4 PS() : COLOR0 { return 1; }\n"
+        "technique T { pass P { VertexShader = compile vs_2_0 VS();"
+        " PixelShader = compile ps_2_0 PS(); } }\n"
+    )
+    vertex = compile_effect(path).translation.passes[0].vertex
+    assert "float Tone(float x)" in vertex and "VS(vec4 p)" in vertex
+
+
+def test_calling_a_function_that_is_never_defined_is_an_error() -> None:
+    found = diagnostics_of("float Tone(float x);\nfloat f() { return Tone(1); }")
+    assert found == [("X3501", "function 'Tone' is called but never defined")]

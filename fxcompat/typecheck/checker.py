@@ -140,6 +140,7 @@ class Checker:
 
     def check_module(self, module: ast.Module) -> ast.Module:
         decls = [self.check_decl(d) for d in module.decls]
+        self.report_undefined_calls()
         return dataclasses.replace(module, decls=tuple(d for d in decls if d is not None))
 
     def check_decl(self, decl: Any) -> Any:
@@ -208,8 +209,7 @@ class Checker:
             if scope.declare(symbol) is not None:
                 self.sink.error(Code.REDEFINITION, f"redefinition of parameter {p.name!r}", p.span)
             params.append(symbol)
-        info = FunctionInfo(decl, tuple(params), self.resolve_type(decl.return_type))
-        self.functions.setdefault(decl.name, []).append(info)
+        info = self.declare_function(decl, tuple(params))
         if decl.body is None:
             return decl
         self.current = info
@@ -222,6 +222,30 @@ class Checker:
         self.function_of_decl[id(info.decl)] = info
         self.keep.append(info.decl)
         return info.decl
+
+    def declare_function(self, decl: ast.FunctionDecl, params: tuple[Symbol, ...]) -> FunctionInfo:
+        """The FunctionInfo for `decl`: a definition completes its earlier prototype (the same
+        object, so calls checked before the body was seen reach the body)."""
+        types = [p.type for p in params]
+        for info in self.functions.get(decl.name, []):
+            if info.decl.body is None and [p.type for p in info.params] == types:
+                if decl.body is not None:
+                    info.decl, info.params = decl, params
+                return info
+        info = FunctionInfo(decl, params, self.resolve_type(decl.return_type))
+        self.functions.setdefault(decl.name, []).append(info)
+        return info
+
+    def report_undefined_calls(self) -> None:
+        """A function that is called but only ever declared is an error, as in fxc."""
+        undefined = {
+            id(call.function): call.function
+            for call in self.calls.values()
+            if isinstance(call, UserCall) and call.function.decl.body is None
+        }
+        for info in undefined.values():
+            message = f"function {info.decl.name!r} is called but never defined"
+            self.sink.error(Code.UNKNOWN_ENTRY, message, info.decl.span)
 
     # ---- statements
 
