@@ -35,6 +35,7 @@ bench: setup
 	@command -v spirv-cross >/dev/null || { if [ "$$(id -u)" = 0 ]; then SUDO=; else SUDO=sudo; fi; \
 		$$SUDO apt-get update -q && $$SUDO apt-get install -y -q spirv-cross; }
 	$(BIN)/python bench/translate.py
+	$(BIN)/python bench/frontend.py
 
 fuzz: setup
 	$(BIN)/python -m tests.fuzzing --seed 1 --count 20000
