@@ -62,7 +62,8 @@ def safe_name(name: str, taken: set[str]) -> str:
         return name
     base = name.replace("__", "_u_") if "__" in name else name
     base = "h" + base if base.startswith(("gl_", "fx_")) else base
-    candidate = base + "_"
+    candidate, number = base + "_", 1
     while candidate in taken or needs_rename(candidate):
-        candidate += "_"
+        # A numbered suffix: more underscores would contain "__", which GLSL reserves too.
+        candidate, number = f"{base}_{number}", number + 1
     return candidate

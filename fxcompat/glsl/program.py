@@ -143,10 +143,14 @@ def choose_names(parts: StageParts, typed: TypedModule) -> Naming:
     for info in parts.functions:
         taken |= {p.name for p in info.params}
 
+    chosen: dict[str, str] = {}  # one GLSL name per HLSL name: `input` is `input_` everywhere
+
     def pick(key: int, name: str, table: dict[int, str], what: str) -> None:
         if needs_rename(name):
-            new = safe_name(name, taken)
-            taken.add(new)
+            if name not in chosen:
+                chosen[name] = safe_name(name, taken)
+                taken.add(chosen[name])
+            new = chosen[name]
             table[key] = new
             naming.renames[f"{what} {name!r}"] = new
 

@@ -66,6 +66,8 @@ class FunctionInfo:
     decl: ast.FunctionDecl
     params: tuple[Symbol, ...]
     return_type: Type
+    # Default arguments, which HLSL lets a prototype give and the definition omit.
+    defaults: tuple[Any, ...] = ()
 
 
 class Checker:
@@ -85,6 +87,9 @@ class Checker:
         self.function_of_decl: dict[int, FunctionInfo] = {}
         self.current: FunctionInfo | None = None
         self.scope = self.globals  # where names resolve now; statements move it
+        self.loop_depth = 0  # loops (and switches, for break) around the current statement
+        self.switch_depth = 0
+        self.call_edges: dict[int, set[int]] = {}  # caller id -> callee ids, for recursion
 
     # ---- bookkeeping
 
@@ -114,6 +119,11 @@ class Checker:
 
     def resolve_type(self, spec: ast.TypeSpec) -> Type:
         builtin = parse_builtin(spec.name, spec.params)
+        if isinstance(builtin, Matrix) and 1 in (builtin.rows, builtin.cols):
+            # GLSL has no 1xN matrices; HLSL code rarely needs them.
+            self.sink.error(Code.UNSUPPORTED, f"'{builtin}' matrices are not supported yet",
+                            spec.span)  # fmt: skip
+            return ERROR
         if builtin is not None:
             return builtin
         if spec.name in self.structs:
@@ -124,6 +134,11 @@ class Checker:
         return ERROR
 
     def with_dims(self, t: Type, dims: tuple[Any, ...]) -> Type:
+        if len(dims) > 1:
+            span = dims[0].span if dims[0] is not None else ast.NO_SPAN
+            self.sink.error(Code.UNSUPPORTED, "arrays of arrays are not supported on GLSL 330",
+                            span)  # fmt: skip
+            return ERROR
         for dim in reversed(dims):
             length = self.constant_int(dim)
             t = Array(t, length if length is not None else 0)
@@ -141,6 +156,7 @@ class Checker:
     def check_module(self, module: ast.Module) -> ast.Module:
         decls = [self.check_decl(d) for d in module.decls]
         self.report_undefined_calls()
+        self.report_recursion()
         return dataclasses.replace(module, decls=tuple(d for d in decls if d is not None))
 
     def check_decl(self, decl: Any) -> Any:
@@ -171,12 +187,13 @@ class Checker:
         symbol = Symbol(decl.name, kind, t, decl.span, const, decl.semantic)
         if self.globals.declare(symbol) is not None:
             self.sink.error(Code.REDEFINITION, f"redefinition of {decl.name!r}", decl.span)
-        self.global_decls[decl.name] = decl
         self.scope = self.globals
         init = decl.init
         if init is not None and not isinstance(init, ast.SamplerStateBlock):
             init = self.initializer(init, t)
-        return dataclasses.replace(decl, init=init)
+        checked = dataclasses.replace(decl, init=init)
+        self.global_decls[decl.name] = checked  # the typed initializer, for GLSL and defaults
+        return checked
 
     def initializer(self, init: Any, t: Type) -> Any:
         if isinstance(init, ast.InitList):
@@ -227,12 +244,15 @@ class Checker:
         """The FunctionInfo for `decl`: a definition completes its earlier prototype (the same
         object, so calls checked before the body was seen reach the body)."""
         types = [p.type for p in params]
+        defaults = tuple(p.default for p in decl.params)
         for info in self.functions.get(decl.name, []):
             if info.decl.body is None and [p.type for p in info.params] == types:
                 if decl.body is not None:
                     info.decl, info.params = decl, params
+                if any(d is not None for d in defaults):
+                    info.defaults = defaults
                 return info
-        info = FunctionInfo(decl, params, self.resolve_type(decl.return_type))
+        info = FunctionInfo(decl, params, self.resolve_type(decl.return_type), defaults)
         self.functions.setdefault(decl.name, []).append(info)
         return info
 
@@ -246,6 +266,27 @@ class Checker:
         for info in undefined.values():
             message = f"function {info.decl.name!r} is called but never defined"
             self.sink.error(Code.UNKNOWN_ENTRY, message, info.decl.span)
+
+    def report_recursion(self) -> None:
+        """Shaders cannot recurse (fxc X3500): a call cycle is an error at a function in it."""
+        infos = {id(f): f for overloads in self.functions.values() for f in overloads}
+        state: dict[int, int] = {}  # 1 = on the current path, 2 = finished
+
+        def visit(node: int) -> bool:
+            state[node] = 1
+            for callee in self.call_edges.get(node, ()):
+                if state.get(callee) == 1 or (callee not in state and visit(callee)):
+                    return True
+            state[node] = 2
+            return False
+
+        for key, info in infos.items():
+            if key not in state and visit(key):
+                message = (
+                    f"{info.decl.name!r} calls itself (directly or not); shaders cannot recurse"
+                )
+                self.sink.error(Code.RECURSION, message, info.decl.span)
+                return
 
     # ---- statements
 
@@ -307,18 +348,35 @@ class Checker:
         otherwise = None if stmt.otherwise is None else self.stmt(stmt.otherwise, scope.child())
         return dataclasses.replace(stmt, cond=cond, then=then, otherwise=otherwise)
 
+    def loop_body(self, body: Any, scope: Scope) -> Any:
+        self.loop_depth += 1
+        try:
+            return self.stmt(body, scope)
+        finally:
+            self.loop_depth -= 1
+
+    def stmt_Break(self, stmt: ast.Break, scope: Scope) -> ast.Break:
+        if self.loop_depth == 0 and self.switch_depth == 0:
+            self.sink.error(Code.BAD_JUMP, "break must be inside a loop or switch", stmt.span)
+        return stmt
+
+    def stmt_Continue(self, stmt: ast.Continue, scope: Scope) -> ast.Continue:
+        if self.loop_depth == 0:
+            self.sink.error(Code.BAD_JUMP, "continue must be inside a loop", stmt.span)
+        return stmt
+
     def stmt_For(self, stmt: ast.For, scope: Scope) -> ast.For:
         inner = scope.child()
         init = None if stmt.init is None else self.stmt(stmt.init, inner)
         self.scope = inner
         cond = None if stmt.cond is None else self.condition(stmt.cond)
         step = None if stmt.step is None else self.expr(stmt.step)[0]
-        body = self.stmt(stmt.body, inner.child())
+        body = self.loop_body(stmt.body, inner.child())
         return dataclasses.replace(stmt, init=init, cond=cond, step=step, body=body)
 
     def stmt_While(self, stmt: ast.While, scope: Scope) -> ast.While:
         cond = self.condition(stmt.cond)
-        return dataclasses.replace(stmt, cond=cond, body=self.stmt(stmt.body, scope.child()))
+        return dataclasses.replace(stmt, cond=cond, body=self.loop_body(stmt.body, scope.child()))
 
     def stmt_Switch(self, stmt: ast.Switch, scope: Scope) -> ast.Switch:
         cond, t = self.expr(stmt.cond)
@@ -336,12 +394,14 @@ class Checker:
             if case.value is not None and _constant_index(case.value) is None:
                 self.sink.error(Code.TYPE_MISMATCH, "a case label must be an integer constant",
                                 case.value.span)  # fmt: skip
+            self.switch_depth += 1
             stmts = tuple(self.stmt(s, inner) for s in case.stmts)
+            self.switch_depth -= 1
             cases.append(dataclasses.replace(case, stmts=stmts))
         return dataclasses.replace(stmt, cond=cond, cases=tuple(cases))
 
     def stmt_DoWhile(self, stmt: ast.DoWhile, scope: Scope) -> ast.DoWhile:
-        body = self.stmt(stmt.body, scope.child())
+        body = self.loop_body(stmt.body, scope.child())
         self.scope = scope
         return dataclasses.replace(stmt, body=body, cond=self.condition(stmt.cond))
 
@@ -421,18 +481,25 @@ class Checker:
         return dataclasses.replace(expr, target=target, value=value), tt
 
     def expr_Conditional(self, expr: ast.Conditional) -> tuple[Any, Type]:
-        cond = self.condition(expr.cond)
+        """`c ? a : b`; a vector condition selects per component (HLSL evaluates both)."""
+        cond, ct = self.expr(expr.cond)
         then, a = self.expr(expr.then)
         otherwise, b = self.expr(expr.otherwise)
-        if ERROR in (a, b):
+        if ERROR in (a, b, ct):
             return dataclasses.replace(expr, cond=cond, then=then, otherwise=otherwise), ERROR
         common = unify(a, b)
         t: Type = a if a == b else (common[0] if common else ERROR)
-        if t == ERROR:
-            self.sink.error(Code.TYPE_MISMATCH, f"'?:' branches '{a}' and '{b}' differ", expr.span)
-        else:
-            then = self.convert(then, a, t, "'?:'")
-            otherwise = self.convert(otherwise, b, t, "'?:'")
+        if t == ERROR or not is_numeric(ct):
+            self.sink.error(Code.TYPE_MISMATCH, f"'?:' cannot select between '{a}' and '{b}' "
+                            f"with a '{ct}' condition", expr.span)  # fmt: skip
+            return dataclasses.replace(expr, cond=cond, then=then, otherwise=otherwise), ERROR
+        size = max(_size(ct), _size(t))
+        if size > 1 and isinstance(t, Scalar | Vector):
+            t = Vector(t.kind, size)
+        cond = self.convert(cond, ct, _vector_or_scalar(Kind.BOOL, size if _size(ct) > 1 else 1),
+                            "'?:' condition")  # fmt: skip
+        then = self.convert(then, a, t, "'?:'")
+        otherwise = self.convert(otherwise, b, t, "'?:'")
         return dataclasses.replace(expr, cond=cond, then=then, otherwise=otherwise), t
 
     def expr_Comma(self, expr: ast.Comma) -> tuple[Any, Type]:
@@ -452,7 +519,8 @@ class Checker:
             total += _components(at)
         new = dataclasses.replace(expr, args=tuple(args))
         expected = _components(t)
-        if t != ERROR and total != expected and not (total == 1 and len(args) == 1):
+        damaged = any(self.types.get(id(a)) == ERROR for a in args)  # reported already
+        if t != ERROR and not damaged and total != expected and not (total == 1 and len(args) == 1):
             self.sink.error(
                 Code.TYPE_MISMATCH,
                 f"'{t}' needs {expected} components, the arguments give {total}",
@@ -596,6 +664,7 @@ class Checker:
             self.sink.error(Code.NO_MATCHING_OVERLOAD, f"{intrinsic.name}: {exc}", expr.span)
             return dataclasses.replace(expr, args=tuple(args)), ERROR
         what = f"argument of {intrinsic.name!r}"
+        self.settle_untyped_samplers(args, types, match.params)
         args = [
             self.convert(a, t, p, what) for a, t, p in zip(args, types, match.params, strict=True)
         ]
@@ -603,11 +672,20 @@ class Checker:
         self.calls[id(new)] = IntrinsicCall(intrinsic, match)
         return new, match.result
 
+    def settle_untyped_samplers(self, args: list[Any], types: list[Type],
+                                params: tuple[Type, ...]) -> None:  # fmt: skip
+        """A D3D9 `sampler` takes the dimension of the first tex* call that reads it (GLSL
+        needs sampler2D or samplerCube)."""
+        for index, (arg, t, p) in enumerate(zip(args, types, params, strict=True)):
+            symbol = self.symbols.get(id(arg)) if isinstance(arg, ast.Name) else None
+            if t == Sampler("") and isinstance(p, Sampler) and symbol is not None:
+                symbol.type = p
+                types[index] = p
+
     def user_call(self, expr: ast.Call, args: list[Any], types: list[Type]) -> tuple[Any, Type]:
         overloads = self.functions[expr.callee]
         candidates = [
-            ([p.type for p in f.params], sum(p.default is not None for p in f.decl.params))
-            for f in overloads
+            ([p.type for p in f.params], sum(d is not None for d in f.defaults)) for f in overloads
         ]
         best = rank_user_overloads(candidates, types)
         if best is None:
@@ -624,9 +702,22 @@ class Checker:
             self.convert(a, t, p.type, what)
             for a, t, p in zip(args, types, info.params, strict=False)
         ]
+        args += self.default_arguments(info, len(args))
         new = dataclasses.replace(expr, args=tuple(args))
         self.calls[id(new)] = UserCall(info)
+        if self.current is not None:
+            self.call_edges.setdefault(id(self.current), set()).add(id(info))
         return new, info.return_type
+
+    def default_arguments(self, info: FunctionInfo, given: int) -> list[Any]:
+        """The checked default values of the parameters a call leaves out."""
+        filled = []
+        saved, self.scope = self.scope, self.globals  # defaults see only globals
+        for param, default in zip(info.params[given:], info.defaults[given:], strict=False):
+            value, t = self.expr(default)
+            filled.append(self.convert(value, t, param.type, "default argument"))
+        self.scope = saved
+        return filled
 
     def require_lvalue(self, expr: Any) -> None:
         base = expr
@@ -678,6 +769,11 @@ def always_returns(stmt: Any) -> bool:
             and always_returns(stmt.otherwise)
         )
     return False
+
+
+def _size(t: Type) -> int:
+    """Component count of a scalar or vector (matrices count as 1: they cannot be selected)."""
+    return t.size if isinstance(t, Vector) else 1
 
 
 def _components(t: Type) -> int:

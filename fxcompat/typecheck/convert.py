@@ -16,6 +16,7 @@ from fxcompat.types import (
     Kind,
     Matrix,
     Numeric,
+    Sampler,
     Scalar,
     Struct,
     Type,
@@ -51,6 +52,8 @@ def assign_conversion(src: Type, dst: Type) -> Conversion | None:
     """How `src` converts implicitly to `dst` (assignment, argument, return), or None."""
     if src == dst:
         return Conversion(Loss.NONE, dst)
+    if src == Sampler("") and isinstance(dst, Sampler):
+        return Conversion(Loss.EXACT, dst)  # D3D9's untyped `sampler` fits every tex* call
     if isinstance(src, Struct | Array) or isinstance(dst, Struct | Array):
         return None
     if not (is_numeric(src) and is_numeric(dst)):
