@@ -16,7 +16,7 @@ from fxcompat import ast
 from fxcompat.glsl import lower
 from fxcompat.glsl.lower import GlslCall, GlslIndex, GlslLiteral, GlslOp, GlslSwizzle, GlslTemplate
 from fxcompat.typecheck import FunctionInfo, Symbol, TypedModule
-from fxcompat.types import Array, Type, component_count
+from fxcompat.types import Array, Struct, Type, component_count
 
 PRECEDENCE = {
     ",": 1,
@@ -131,24 +131,32 @@ class GLSL330:
         text = self.declaration(symbol.type, self.naming.symbol(symbol))
         if decl.init is not None:
             text += " = " + self.initializer(symbol.type, decl.init)
-        return ("const " if symbol.const else "") + text
+        # No `const`: GLSL demands a constant initializer for it, HLSL only forbids writes
+        # (which the checker has enforced).
+        return text
 
     def initializer(self, t: Type, init: Any) -> str:
         """An initializer; a `{...}` list becomes the GLSL constructor of `t`."""
         if not isinstance(init, ast.InitList):
-            return self.expr(init)
-        leaves = _leaves(init)
-        if isinstance(t, Array) and len(leaves) == t.length * component_count(t.element):
-            size = component_count(t.element)
-            groups = [leaves[i * size : (i + 1) * size] for i in range(t.length)]
-            elements = [self._construct(t.element, g) for g in groups]
-            return f"{self.type_name(t)}{lower.array_suffix(t)}({', '.join(elements)})"
-        return self._construct(t, leaves)
+            return self.wrap(init, PRECEDENCE["="])  # a comma expression keeps its parentheses
+        return self._construct(t, _leaves(init))
 
-    def _construct(self, t: Type, leaves: list[Any]) -> str:
-        if len(leaves) == 1 and component_count(t) == 1:
-            return self.expr(lower.lower_conversion(leaves[0], self.typed.type_of(leaves[0]), t))
-        return f"{self.type_name(t)}({self.args(tuple(leaves))})"
+    def _construct(self, t: Type, queue: list[Any]) -> str:
+        """GLSL for `t` from the front of `queue`, the flattened `{...}` leaves (consumed as
+        HLSL does: arrays element by element, structs member by member, then components)."""
+        if isinstance(t, Array):
+            elements = [self._construct(t.element, queue) for _ in range(t.length)]
+            return f"{self.type_name(t)}{lower.array_suffix(t)}({', '.join(elements)})"
+        if isinstance(t, Struct):
+            members = [self._construct(f.type, queue) for f in t.fields]
+            return f"{self.type_name(t)}({', '.join(members)})"
+        taken: list[Any] = []
+        need = component_count(t)
+        while queue and sum(component_count(self.typed.type_of(x)) for x in taken) < need:
+            taken.append(queue.pop(0))
+        if len(taken) == 1:
+            return self.expr(lower.lower_conversion(taken[0], self.typed.type_of(taken[0]), t))
+        return f"{self.type_name(t)}({self.args(tuple(taken))})"
 
     def stmt_ExprStmt(self, stmt: ast.ExprStmt, depth: int) -> list[str]:
         return ["    " * depth + self.expr(stmt.expr) + ";"]
@@ -245,7 +253,10 @@ class GLSL330:
         return f"{left} {node.op} {right}", prec
 
     def visit_UnaryOp(self, node: ast.UnaryOp) -> tuple[str, int]:
-        return f"{node.op}{self.wrap(node.operand, UNARY)}", UNARY
+        operand = self.wrap(node.operand, UNARY)
+        if operand[:1] in "+-" and node.op[-1:] in "+-":
+            operand = f"({operand})"  # `-(-x)`, not the decrement `--x`
+        return f"{node.op}{operand}", UNARY
 
     def visit_PostfixOp(self, node: ast.PostfixOp) -> tuple[str, int]:
         return f"{self.wrap(node.operand, POSTFIX)}{node.op}", POSTFIX
@@ -336,6 +347,8 @@ def lower_node(node: Any, typed: TypedModule, naming: Naming) -> Any:
         return lower.lower_member(node, typed)
     if isinstance(node, ast.MethodCall):
         return lower.lower_method(node, typed, naming.symbols)
+    if isinstance(node, ast.Assign):
+        return lower.lower_assign(node, typed)
     return None
 
 

@@ -318,8 +318,13 @@ class EntryWrapper:
 
 def _constant(value: object, t: Type) -> str:
     values = value if isinstance(value, tuple) else (value,)
-    kind_float = isinstance(t, Scalar | Vector | Matrix) and t.kind.is_float
-    parts = [float_text(float(v)) if kind_float else str(int(v)) for v in values]
+    kind = t.kind if isinstance(t, Scalar | Vector | Matrix) else Kind.FLOAT
+    if kind is Kind.BOOL:
+        parts = ["true" if float(v) else "false" for v in values]
+    elif kind.is_float:
+        parts = [float_text(float(v)) for v in values]
+    else:
+        parts = [str(int(v)) for v in values]
     if len(parts) == 1:
         return parts[0] if not isinstance(t, Vector | Matrix) else f"{glsl_type(t)}({parts[0]})"
     return f"{glsl_type(t)}({', '.join(parts)})"

@@ -312,6 +312,39 @@ def lower_binary(expr: ast.BinaryOp, typed: TypedModule) -> Any:
     return None
 
 
+def lower_assign(expr: ast.Assign, typed: TypedModule) -> Any:
+    """Assignments GLSL spells differently.
+
+    - `m *= n` on matrices is component-wise in HLSL: `m = matrixCompMult(m, n)`;
+    - `f %= g` on floats is C's fmod: `f = fx_fmod(f, g)`;
+    - `m._m30_m31 = v` writes several matrix elements: `(m[3][0] = v.x, m[3][1] = v.y)`.
+    """
+    target = typed.type_of(expr.target)
+    if expr.op == "*=" and isinstance(target, Matrix):
+        return GlslOp("=", expr.target, GlslCall("matrixCompMult", (expr.target, expr.value)))
+    if expr.op == "%=" and isinstance(target, Scalar | Vector) and target.kind.is_float:
+        return GlslOp("=", expr.target, GlslCall("fx_fmod", (expr.target, expr.value)))
+    if expr.op == "=" and isinstance(expr.target, ast.Member):
+        return _lower_element_writes(expr, typed)
+    return None
+
+
+def _lower_element_writes(expr: ast.Assign, typed: TypedModule) -> Any:
+    assert isinstance(expr.target, ast.Member)
+    owner = typed.type_of(expr.target.obj)
+    elements = matrix_elements(expr.target.name) if isinstance(owner, Matrix) else []
+    if len(elements) < 2:
+        return None
+    writes = [
+        GlslOp("=", GlslIndex(GlslIndex(expr.target.obj, r), c), GlslSwizzle(expr.value, "xyzw"[i]))
+        for i, (r, c) in enumerate(elements)
+    ]
+    result: Any = writes[0]
+    for write in writes[1:]:
+        result = ast.Comma(result, write, span=expr.span)  # type: ignore[arg-type]
+    return result
+
+
 def lower_unary(expr: ast.UnaryOp, typed: TypedModule) -> Any:
     """`!v` on a bool vector is GLSL's `not(v)`."""
     t = typed.type_of(expr.operand)

@@ -37,16 +37,16 @@ def _helper_fmod(t: str) -> str:
     return f"{t} fx_fmod({t} a, {t} b) {{ return a - b * trunc(a / b); }}"
 
 
-def _helper_any(t: str) -> str:
-    if t == "float":
-        return "bool fx_any(float x) { return x != 0.0; }"
-    return f"bool fx_any({t} x) {{ return any(notEqual(x, {t}(0.0))); }}"
-
-
-def _helper_all(t: str) -> str:
-    if t == "float":
-        return "bool fx_all(float x) { return x != 0.0; }"
-    return f"bool fx_all({t} x) {{ return all(notEqual(x, {t}(0.0))); }}"
+def _truth(name: str, reduce: str) -> list[str]:
+    """fx_any / fx_all for every GLSL scalar and vector type: non-zero components are true."""
+    lines = [f"bool {name}(bool x) {{ return x; }}"]
+    lines += [f"bool {name}({s} x) {{ return x != {s}(0); }}" for s in ("float", "int", "uint")]
+    for size in (2, 3, 4):
+        lines.append(f"bool {name}(bvec{size} x) {{ return {reduce}(x); }}")
+        for prefix in ("", "i", "u"):
+            t = f"{prefix}vec{size}"
+            lines.append(f"bool {name}({t} x) {{ return {reduce}(notEqual(x, {t}(0))); }}")
+    return lines
 
 
 def _helper_clip(t: str) -> str:
@@ -55,13 +55,34 @@ def _helper_clip(t: str) -> str:
     return f"void fx_clip({t} x) {{ if (any(lessThan(x, {t}(0.0)))) discard; }}"
 
 
+def _helper_frexp(t: str) -> str:
+    # HLSL frexp: x = mantissa * 2^exponent with |mantissa| in [0.5, 1), both 0 for x = 0;
+    # GLSL 330 has no frexp, so the exponent comes from log2.
+    zero = "0.0" if t == "float" else f"{t}(0.0)"
+    if t == "float":
+        exponent = "x == 0.0 ? 0.0 : floor(log2(abs(x))) + 1.0"
+    else:
+        exponent = f"mix(floor(log2(abs(x))) + 1.0, {zero}, equal(x, {zero}))"
+    return f"{t} fx_frexp({t} x, out {t} e) {{ e = {exponent}; return x * exp2(-e); }}"
+
+
+def _helper_lit(t: str) -> str:
+    if t != "float":
+        return ""
+    return (
+        "vec4 fx_lit(float n_dot_l, float n_dot_h, float m) { return vec4(1.0, max(n_dot_l, 0.0),"
+        " (n_dot_l < 0.0 || n_dot_h < 0.0) ? 0.0 : pow(n_dot_h, m), 1.0); }"
+    )
+
+
 HELPERS = {
     "fx_saturate": _helper_saturate,
     "fx_fmod": _helper_fmod,
-    "fx_any": _helper_any,
-    "fx_all": _helper_all,
     "fx_clip": _helper_clip,
+    "fx_frexp": _helper_frexp,
+    "fx_lit": _helper_lit,
 }
+TRUTH_HELPERS = {"fx_any": "any", "fx_all": "all"}
 
 
 @dataclass
@@ -208,8 +229,12 @@ def _dim(t: Type) -> str:
 
 
 def helper_text(body: str) -> list[str]:
-    """Definitions of the fx_ helpers `body` calls, for every GLSL float type."""
-    return [make(t) for name, make in HELPERS.items() if f"{name}(" in body for t in _GEN_TYPES]
+    """Definitions of the fx_ helpers `body` calls (overloads for every type they take)."""
+    lines = [make(t) for name, make in HELPERS.items() if f"{name}(" in body for t in _GEN_TYPES]
+    for name, reduce in TRUTH_HELPERS.items():
+        if f"{name}(" in body:
+            lines += _truth(name, reduce)
+    return [line for line in lines if line]
 
 
 def stage_text(version: str, sections: list[list[str]]) -> str:
