@@ -1,4 +1,4 @@
-"""The `fxcompat` command: `translate` and `render`.
+"""The `fxcompat` command: `translate`, `inspect` and `render`.
 
 Every user mistake ends as an `FxError`, printed fxc-style (`file.fx(12,9): error X3004: ...`
 with the source line and a caret) on stderr with exit status 1; nothing is written then, and
@@ -21,8 +21,9 @@ import numpy.typing as npt
 
 from fxcompat.compiler import CompiledEffect, compile_effect
 from fxcompat.diagnostics import Code, FxError, Severity
+from fxcompat.effect.report import PassUse, describe, render_text
 from fxcompat.files import write_bytes_atomically, write_text_atomically
-from fxcompat.glsl import PassGLSL
+from fxcompat.glsl import PassGLSL, Translation
 
 STAGES = ("preprocess", "parse", "typed", "glsl")
 
@@ -55,6 +56,13 @@ def _parser() -> argparse.ArgumentParser:
         help="print the output of an earlier stage instead",
     )
     translate.set_defaults(handler=run_translate)
+
+    inspect = commands.add_parser(
+        "inspect", help="print the effect model: parameters, samplers, techniques, states"
+    )
+    _add_effect_arguments(inspect)
+    inspect.add_argument("--json", action="store_true", help="print it as JSON")
+    inspect.set_defaults(handler=run_inspect)
 
     render = commands.add_parser("render", help="render the effect on a model to a PNG")
     _add_effect_arguments(render)
@@ -179,6 +187,32 @@ def interface_json(p: PassGLSL) -> dict[str, Any]:
 
 def vars_of(record: Any) -> dict[str, Any]:
     return {name: getattr(record, name) for name in record.__slots__}
+
+
+# ---- inspect ---------------------------------------------------------------------------------
+
+
+def run_inspect(args: argparse.Namespace) -> int:
+    compiled = _compile(args)
+    uses = pass_uses(compiled.translation)
+    if args.json:
+        data = {"file": str(args.effect), **describe(compiled.model, uses)}
+        print(json.dumps(data, indent=2))
+    else:
+        print(render_text(compiled.model, uses, str(args.effect)), end="")
+    return 0
+
+
+def pass_uses(translation: Translation) -> dict[tuple[str, str], PassUse]:
+    """What each translated pass reads, from its interface: the uniforms are the parameters it
+    uses (what fxc's dead-code removal leaves), the samplers come with their textures."""
+    return {
+        (p.technique, p.name): PassUse(
+            tuple(u.name for u in p.interface.uniforms),
+            tuple((s.sampler, s.texture) for s in p.interface.samplers),
+        )
+        for p in translation.passes
+    }
 
 
 # ---- render ----------------------------------------------------------------------------------

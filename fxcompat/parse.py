@@ -344,6 +344,11 @@ class ToAst(Transformer[Token, Any]):
     def semantic(self, meta: Any, items: list[Any]) -> str:
         return str(items[0]).upper()
 
+    def registers(self, meta: Any, items: list[Any]) -> ast.Register:
+        # Per-stage slots do not matter on GLSL; the first is kept for the effect model.
+        first: ast.Register = items[0]
+        return first
+
     def register(self, meta: Any, items: list[Any]) -> ast.Register:
         kind = str(items[0])
         names = tuple(str(i) for i in items[1:] if isinstance(i, Token) and i.type == "IDENT")

@@ -22,15 +22,19 @@ _INT_RE = re.compile(r"(0[xX][0-9a-fA-F]+|0[0-7]*|[1-9][0-9]*)[uUlL]{0,3}")
 
 
 class Token(NamedTuple):
-    # One preprocessing token: kind ('id', 'num', 'str', 'op', 'other', or 'empty' for the trace
-    # an empty macro leaves), text, the whitespace before it, its 1-based column, the macros it
-    # may no longer expand (C's "hide set"), and whether a macro expansion produced it.
+    # One preprocessing token: kind ('id', 'num', 'str', 'chr', 'op', 'other', 'empty' for the
+    # trace an empty macro leaves, 'end' for the end of a macro's rescan; inside a macro body
+    # also 'param', 'stringize' and 'paste'), text, the whitespace before it, its 1-based
+    # column, whether it is a macro name that must never expand (read while that macro was
+    # being rescanned), whether a macro expansion produced it, and its physical line (0: the
+    # line of the `Where` in hand; set when a macro call spans lines, so errors point there).
     kind: str
     text: str
     lead: str
     col: int
-    hide: frozenset[str] = frozenset()
+    painted: bool = False
     macro: bool = False
+    line: int = 0
 
 
 @dataclass(frozen=True, slots=True)
@@ -42,8 +46,15 @@ class Where:
     file_name: str
     presumed_line: int
 
-    def error(self, message: str, col: int, code: Code = Code.PREPROCESSOR) -> FxError:
-        return FxError.at(code, message, Span.point(self.source, self.line, max(col, 1)))
+    def error(
+        self, message: str, col: int, code: Code = Code.PREPROCESSOR, line: int = 0
+    ) -> FxError:
+        """A located error at `col` of this line, or of physical `line` when that is given."""
+        return FxError.at(code, message, Span.point(self.source, line or self.line, max(col, 1)))
+
+    def presumed(self, line: int) -> int:
+        """The presumed line number (after `#line`) of physical `line` (0: this line)."""
+        return self.presumed_line + (line - self.line if line else 0)
 
 
 _MOD = 2**64

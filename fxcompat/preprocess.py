@@ -19,23 +19,29 @@ Choices worth knowing:
   no caret snippet is shown); errors found by the preprocessor itself still point at the real line.
 * A line joined by backslash-newline, or changed by macro expansion, is marked `expanded` in its
   `LineOrigin`: its columns are approximate. All other lines keep their exact columns, because a
-  comment on one line becomes spaces of the same length. A block comment spanning lines keeps
-  its newlines, so it ends a directive line (C would continue the directive after the comment).
+  comment on one line becomes spaces of the same length. A block comment that starts on a
+  directive line and ends on a later one joins those lines into the directive, as in C; in
+  other text it keeps its newlines.
 * Redefining a macro silently replaces it, and extra tokens after `#endif`, `#else`, `#ifdef`,
   `#ifndef` and `#undef` are ignored, as old compilers did (there is no warning channel here).
 """
 
 from __future__ import annotations
 
+import gc
 import os
 import re
-from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, field, replace
+from bisect import bisect_left
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from typing import NamedTuple
 
 from fxcompat.diagnostics import Code, FxError
 from fxcompat.ppexpr import IfExpression as _Expr
 from fxcompat.ppexpr import Token as _Tok
 from fxcompat.ppexpr import Where as _Where
+from fxcompat.ppmacros import Expander, Macro, define_body, is_plain, parse_define, render, tokenize
 from fxcompat.source import LineMap, LineOrigin, SourceFile, Span
 
 __all__ = ["PREDEFINED", "Preprocessed", "preprocess"]
@@ -44,24 +50,15 @@ PREDEFINED: Mapping[str, str] = {"FXCOMPAT": "1", "OPENGL": "1", "GLSL": "1", "M
 
 MAX_INCLUDE_DEPTH = 32
 MAX_IF_DEPTH = 256
-MAX_EXPANSION_TOKENS = 500_000  # tokens produced by all macro expansions of one run
 MAX_OUTPUT_CHARS = 16 * 1024 * 1024
 MAX_OUTPUT_LINES = 500_000
 MAX_FILE_BYTES = 16 * 1024 * 1024
 
-_TOKEN_RE = re.compile(
-    r"""(?P<ws>[ \t\f\v]+)
-      | (?P<str>"(?:\\.|[^"\\])*"?)
-      | (?P<num>\.?[0-9](?:[eEpP][+-]|[0-9A-Za-z_.])*)
-      | (?P<id>[A-Za-z_][0-9A-Za-z_]*)
-      | (?P<op><<=|>>=|\.\.\.|->|\+\+|--|<<|>>|<=|>=|==|!=|&&|\|\||[-+*/%&|^]=|\#\#|::|//|/\*|\*/)
-      | (?P<other>.)""",
-    re.VERBOSE | re.ASCII | re.DOTALL,
-)
 _COMMENT_RE = re.compile(r'(?P<string>"(?:\\.|[^"\\])*"?)|//.*|/\*.*?\*/|(?P<open>/\*.*)')
 _DIRECTIVE_RE = re.compile(r"[ \t]*#[ \t]*([A-Za-z_][0-9A-Za-z_]*)?", re.ASCII)
-_NAME_AT_RE = re.compile(r"[ \t]*([A-Za-z_][0-9A-Za-z_]*)?", re.ASCII)
 _NAME_RE = re.compile(r"[A-Za-z_][0-9A-Za-z_]*", re.ASCII)
+_WORD_CHARS = frozenset("0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz_.")
+_CONTINUED_RE = re.compile(r"\\[ \t]*$", re.MULTILINE)  # a backslash ending a line
 _DRIVE_RE = re.compile(r"[A-Za-z]:")
 _CONDITIONALS = frozenset({"if", "ifdef", "ifndef", "elif", "else", "endif"})
 
@@ -106,24 +103,41 @@ def preprocess(
     main = source if isinstance(source, SourceFile) else _read_main(os.fspath(source))
     if isinstance(include_dirs, (str, os.PathLike)):
         include_dirs = (include_dirs,)
-    return _Run(main, defines or {}, [os.fspath(d) for d in include_dirs]).run()
+    with _without_cycle_collector():
+        return _Run(main, defines or {}, [os.fspath(d) for d in include_dirs]).run()
+
+
+@contextmanager
+def _without_cycle_collector() -> Iterator[None]:
+    """Pause Python's cycle collector for the run. A big file makes millions of small tuples
+    and no reference cycles, and the collector's passes over them took over half of the time;
+    reference counting still frees everything as usual."""
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
 
 
 # --- lines, comments and tokens ----------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
-class _Logical:
+class _Logical(NamedTuple):
     # One logical line: its first physical line (1-based), how many physical lines it spans
     # (more than one after backslash-newline splicing), and its text.
     line: int
-    count: int
+    height: int
     text: str
 
 
 def _splice(text: str) -> list[_Logical]:
     """Split `text` into lines as `SourceFile.line` does, joining backslash-newline pairs."""
     physical = text.splitlines()
+    if not _CONTINUED_RE.search(text):  # the common case, kept fast for big files
+        new = tuple.__new__  # several times faster than the NamedTuple constructor
+        return [new(_Logical, (number, 1, line)) for number, line in enumerate(physical, 1)]
     lines: list[_Logical] = []
     start, parts = 0, []
     for index, line in enumerate(physical):
@@ -162,85 +176,46 @@ def _strip_line(text: str, in_block: bool) -> tuple[str, int | None]:
 
 
 def _strip_comments(lines: list[_Logical]) -> tuple[list[_Logical], tuple[int, int] | None]:
-    """Blank all comments; also return (line, col) of a block comment left open at the end."""
+    """Blank all comments; also return (line, col) of a block comment left open at the end.
+
+    A directive line whose block comment goes on over later lines takes those lines in, up to
+    the one where the comment ends (C reads the whole comment as one space).
+    """
     out: list[_Logical] = []
     opened: tuple[int, int] | None = None
+    joining = False
     for logical in lines:
+        if opened is None and "/" not in logical.text:
+            out.append(logical)
+            continue
         text, state = _strip_line(logical.text, opened is not None)
         if state is None:
             opened = None
         elif state > 0:
             opened = (logical.line, state)
-        out.append(replace(logical, text=text))
+        if joining:
+            head = out.pop()
+            out.append(_Logical(head.line, head.height + logical.height, f"{head.text} {text}"))
+        else:
+            out.append(logical._replace(text=text))
+        joining = state is not None and (joining or _DIRECTIVE_RE.match(text) is not None)
     return out, opened
-
-
-def _tokenize(text: str, offset: int = 0) -> list[_Tok]:
-    """Split comment-free text into tokens; `offset` is the 0-based column where `text` starts."""
-    tokens: list[_Tok] = []
-    lead = ""
-    for found in _TOKEN_RE.finditer(text):
-        kind = found.lastgroup or "other"
-        if kind == "ws":
-            lead = found.group()
-            continue
-        tokens.append(_Tok(kind, found.group(), lead, offset + found.start() + 1))
-        lead = ""
-    return tokens
-
-
-def _pastes(left: str, right: str) -> bool:
-    """Whether writing `left` right before `right` would lex as something else."""
-    return [tok.text for tok in _tokenize(left + right)] != [left, right]
-
-
-def _render(tokens: Sequence[_Tok]) -> str:
-    """Write tokens back as text, adding a space where a macro boundary would paste two tokens."""
-    parts: list[str] = []
-    prev, near_macro = "", False
-    for tok in tokens:
-        near_macro = near_macro or tok.macro
-        if not tok.text:
-            parts.append(tok.lead)
-            continue
-        lead = tok.lead
-        if not lead and near_macro and prev and _pastes(prev, tok.text):
-            lead = " "
-        parts.append(lead + tok.text)
-        prev, near_macro = tok.text, tok.macro
-    return "".join(parts)
 
 
 # --- macros, files and positions ---------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
-class _Macro:
-    # An object-like macro and its replacement tokens; `dynamic` names a built-in whose body is
-    # computed where it is used ('__LINE__' or '__FILE__').
-    name: str
-    body: tuple[_Tok, ...]
-    dynamic: str | None = None
-
-
-def _body(tokens: Sequence[_Tok]) -> tuple[_Tok, ...]:
-    """Replacement tokens with their spacing reduced to 'none' or 'one space'."""
-    return tuple(tok._replace(lead=" " if tok.lead and i else "") for i, tok in enumerate(tokens))
-
-
-def _initial_macros(defines: Mapping[str, str]) -> dict[str, _Macro]:
-    macros = {name: _Macro(name, (), dynamic=name) for name in ("__FILE__", "__LINE__")}
+def _initial_macros(defines: Mapping[str, str]) -> dict[str, Macro]:
+    """The predefined macros, then the caller's (object-like only: a name and its text)."""
+    macros = {name: Macro(name, (), dynamic=name) for name in ("__FILE__", "__LINE__")}
     for name, value in {**PREDEFINED, **defines}.items():
         if not _NAME_RE.fullmatch(name) or name == "defined":
             raise FxError.at(Code.OPTION, f"cannot define {name!r}: not a valid macro name")
         if len(value.splitlines()) > 1:
             raise FxError.at(Code.OPTION, f"the value of macro {name!r} must be a single line")
-        macros[name] = _Macro(name, _body(_tokenize(_strip_line(value, False)[0])))
+        body = define_body(tokenize(_strip_line(value, False)[0]), name, None, None)
+        macros[name] = Macro(name, body, plain=is_plain(body))
     return macros
-
-
-def _quote(text: str) -> str:
-    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 
 def _directory(name: str) -> str:
@@ -298,7 +273,7 @@ def _parse_directive(logical: _Logical, where: _Where) -> _Directive | None:
         return None
     hash_col = logical.text.index("#") + 1
     rest = logical.text[found.end() :]
-    next_line = logical.line + logical.count
+    next_line = logical.line + logical.height
     return _Directive(found.group(1), rest, found.end(), hash_col, logical.text, where, next_line)
 
 
@@ -329,6 +304,25 @@ class _FileState:
         return not self.conds or self.conds[-1].active
 
 
+@dataclass(slots=True)
+class _Feed:
+    # The logical lines of one file and the index of the next one to process: a macro call whose
+    # arguments run past its line takes the following lines from here. `hashes` and `spliced`
+    # are the indexes of the lines with a '#' (maybe directives) and of the spliced ones.
+    # `block_end` ends the stretch of lines without a '#' surveyed last, and `busy` lists the
+    # lines in it that need more than copying (a macro name or a splice), the next one last.
+    lines: list[_Logical]
+    pos: int = 0
+    hashes: list[int] = field(default_factory=list)
+    spliced: list[int] = field(default_factory=list)
+    block_end: int = 0
+    busy: list[int] = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        self.hashes = [i for i, logical in enumerate(self.lines) if "#" in logical.text]
+        self.spliced = [i for i, logical in enumerate(self.lines) if logical.height > 1]
+
+
 # --- the run -----------------------------------------------------------------------------------
 
 
@@ -348,13 +342,13 @@ class _Run:
         self.lines: list[str] = []
         self.origins: list[LineOrigin] = []
         self.chars = 0
-        self.expansion_tokens = 0
+        self.expander = Expander(self.macros)
 
     def run(self) -> Preprocessed:
         real = os.path.realpath(self.main.name)
         self.files[real] = self.main
         self._process(self.main, real)
-        text = "".join(line + "\n" for line in self.lines)
+        text = "\n".join(self.lines) + "\n" if self.lines else ""
         origins = tuple(self.origins) or (LineOrigin(self.main, 1),)
         return Preprocessed(text, LineMap(origins), tuple(self.files.values()))
 
@@ -364,28 +358,94 @@ class _Run:
         lines, opened = _strip_comments(_splice(source.text))
         if opened is not None:
             raise _error_at(source, *opened, "this '/*' comment is never closed")
-        for logical in lines:
-            self._line(state, logical)
+        self.expander.allow_lines(len(lines))
+        feed = _Feed(lines)
+        while feed.pos < len(lines):
+            self._plain_lines(state, feed)
+            if feed.pos < len(lines):
+                feed.pos += 1
+                self._line(state, lines[feed.pos - 1], feed)
         if state.conds:
             cond = state.conds[-1]
             message = f"{cond.directive!r} has no matching '#endif' in {source.name!r}"
             raise _error_at(source, cond.line, cond.col, message)
         self.stack.pop()
 
-    def _line(self, state: _FileState, logical: _Logical) -> None:
-        where = _Where(state.source, logical.line, state.presumed.name, logical.line + state.delta)
-        origin = LineOrigin(state.presumed, where.presumed_line)
-        directive = _parse_directive(logical, where)
+    def _plain_lines(self, state: _FileState, feed: _Feed) -> None:
+        """Copy the lines from `feed.pos` that need no work to the output, stopping at the next
+        directive, macro use or splice. Most lines of a big file are like that, so this avoids
+        per-line work beyond appending the text and its origin."""
+        if feed.pos >= feed.block_end:
+            self._survey(state, feed)
+        while feed.busy and feed.busy[-1] < feed.pos:
+            feed.busy.pop()  # taken as arguments of a macro call spanning lines
+        stop = min(feed.busy[-1], feed.block_end) if feed.busy else feed.block_end
+        stop = min(stop, feed.pos + max(MAX_OUTPUT_LINES - len(self.lines), 0))
+        presumed, delta = state.presumed, state.delta
+        block = feed.lines[feed.pos : stop]
+        if state.active():  # splices are busy lines here, so each line is one output line
+            texts = [logical.text for logical in block]
+            size = sum(map(len, texts)) + len(texts)
+            if self.chars + size <= MAX_OUTPUT_CHARS:
+                self.lines += texts
+                self.origins += [LineOrigin(presumed, logical.line + delta) for logical in block]
+                self.chars += size
+                feed.pos = stop
+                return
+        for line, height, text in block:  # inactive, or the output is about to grow too big
+            text = text if state.active() else ""
+            self._emit(text, LineOrigin(presumed, line + delta))
+            for extra in range(1, height):
+                self._emit("", LineOrigin(presumed, line + extra + delta))
+            feed.pos += 1
+
+    def _survey(self, state: _FileState, feed: _Feed) -> None:
+        """Find the stretch of lines from `feed.pos` up to the next line with a '#', and the
+        lines in it that mention a macro (one regex pass over the whole stretch) or are
+        spliced. The macro table cannot change inside the stretch: only directives change it."""
+        start = feed.pos
+        after = bisect_left(feed.hashes, start)
+        end = feed.hashes[after] if after < len(feed.hashes) else len(feed.lines)
+        feed.block_end, feed.busy = end, []
+        if not state.active():
+            return
+        spliced = feed.spliced[bisect_left(feed.spliced, start) : bisect_left(feed.spliced, end)]
+        joined = "\n".join([logical.text for logical in feed.lines[start:end]])
+        names = self.macros.keys() & set(_NAME_RE.findall(joined))
+        busy = set(spliced)
+        if names:
+            words = "|".join(re.escape(name) for name in sorted(names, key=len, reverse=True))
+            line, seen = start, 0
+            for found in re.finditer(rf"(?<![0-9A-Za-z_])(?:{words})(?![0-9A-Za-z_])", joined):
+                line += joined.count("\n", seen, found.start())
+                seen = found.start()
+                busy.add(line)
+        feed.busy = sorted(busy, reverse=True)
+
+    def _line(self, state: _FileState, logical: _Logical, feed: _Feed) -> None:
+        text, presumed_line = logical.text, logical.line + state.delta
+        directive = None
+        if "#" in text:
+            where = _Where(state.source, logical.line, state.presumed.name, presumed_line)
+            directive = _parse_directive(logical, where)
         if directive is not None:
             out = self._directive(state, directive)
             if out is not None:
-                self._emit(out, replace(origin, expanded=bool(out) and logical.count > 1))
-        elif state.active():
-            text, changed = self._expand_text(logical.text, where)
-            self._emit(text, replace(origin, expanded=changed or logical.count > 1))
+                spliced = bool(out) and logical.height > 1
+                self._emit(out, LineOrigin(state.presumed, presumed_line, spliced))
+        elif not state.active():
+            self._emit("", LineOrigin(state.presumed, presumed_line))
+        elif self.macros.keys().isdisjoint(_NAME_RE.findall(text)):  # fast path: no macros
+            self._emit(text, LineOrigin(state.presumed, presumed_line, logical.height > 1))
         else:
-            self._emit("", origin)
-        for extra in range(1, logical.count):
+            where = _Where(state.source, logical.line, state.presumed.name, presumed_line)
+            self._expand_line(state, logical, where, feed)
+            return
+        self._pad(state, logical)
+
+    def _pad(self, state: _FileState, logical: _Logical) -> None:
+        """Emit an empty line for each physical line after the first that `logical` spans."""
+        for extra in range(1, logical.height):
             self._emit("", LineOrigin(state.presumed, logical.line + extra + state.delta))
 
     def _emit(self, text: str, origin: LineOrigin) -> None:
@@ -399,51 +459,59 @@ class _Run:
 
     # --- expansion ---
 
-    def _expand_text(self, text: str, where: _Where) -> tuple[str, bool]:
-        tokens = _tokenize(text)
-        if not any(tok.kind == "id" and tok.text in self.macros for tok in tokens):
-            return text, False
-        return _render(self._expand(tokens, where)), True
+    def _expand_line(
+        self, state: _FileState, logical: _Logical, where: _Where, feed: _Feed
+    ) -> None:
+        """Expand one text line; a macro call that goes on over the next lines joins them into
+        this one, and each of those lines is left empty, so the line count stays."""
+        taken: list[_Logical] = []
 
-    def _expand(self, tokens: list[_Tok], where: _Where) -> list[_Tok]:
-        """Expand macros in `tokens` (Prosser's hide-set algorithm, iterative, bounded)."""
-        out: list[_Tok] = []
-        pending = tokens[::-1]
-        size, root = self.chars, ""
-        while pending:
-            tok = pending.pop()
-            macro = self.macros.get(tok.text) if tok.kind == "id" else None
-            if macro is None or macro.name in tok.hide:
-                out.append(tok)
-                size += len(tok.lead) + len(tok.text)
-                if size > MAX_OUTPUT_CHARS:
-                    message = f"macro expansion makes the output longer than {MAX_OUTPUT_CHARS}"
-                    raise where.error(message + " characters", tok.col)
-                continue
-            root = root if tok.hide else tok.text
-            pending.extend(reversed(self._replacement(macro, tok, where, root)))
-        return out
+        def more(need_paren: bool) -> list[_Tok] | None:
+            return self._take_line(feed, need_paren, taken)
 
-    def _replacement(self, macro: _Macro, tok: _Tok, where: _Where, root: str) -> list[_Tok]:
-        body = self._macro_body(macro, where)
-        self.expansion_tokens += len(body) + 1
-        if self.expansion_tokens > MAX_EXPANSION_TOKENS:
-            message = f"macro expansion passes {MAX_EXPANSION_TOKENS} tokens at {root!r}"
-            raise where.error(message + "; do macros use each other many times over?", tok.col)
-        hide = tok.hide | {macro.name}
-        if not body:
-            return [_Tok("empty", "", tok.lead, tok.col, hide, True)]
-        return [
-            _Tok(b.kind, b.text, b.lead if i else tok.lead, tok.col, hide, True)
-            for i, b in enumerate(body)
-        ]
+        before = self.expander.replacements
+        cut = self._first_macro(logical.text)
+        head = logical.text[:cut]
+        tokens = tokenize(logical.text[cut:], cut, logical.line)
+        out = self.expander.expand(tokens, where, more)  # its size is bounded by the budget
+        changed = bool(taken) or self.expander.replacements != before
+        last = head[-1:] if head[-1:] not in ("", " ", "\t", "\f", "\v") else ""
+        text = head + render(out, last) if changed else logical.text
+        origin = LineOrigin(state.presumed, where.presumed_line, changed or logical.height > 1)
+        self._emit(text, origin)
+        for joined in (logical, *taken):
+            first = 1 if joined is logical else 0
+            for extra in range(first, joined.height):
+                self._emit("", LineOrigin(state.presumed, joined.line + extra + state.delta))
 
-    def _macro_body(self, macro: _Macro, where: _Where) -> tuple[_Tok, ...]:
-        if macro.dynamic == "__LINE__":
-            return (_Tok("num", str(where.presumed_line), "", 0),)
-        if macro.dynamic == "__FILE__":
-            return (_Tok("str", _quote(where.file_name), "", 0),)
-        return macro.body
+    def _first_macro(self, text: str) -> int:
+        """Where the first macro name in `text` starts, if the text before it can be copied as
+        it is (it holds no quote, and the name does not continue a name or a number); else 0.
+        Tokenizing only from there saves most of the time on long lines."""
+        for found in _NAME_RE.finditer(text):
+            if found.group() in self.macros:
+                cut = found.start()
+                head = text[:cut]
+                unsafe = head[-1:] in _WORD_CHARS or '"' in head or "'" in head
+                return 0 if unsafe and cut else cut
+        return 0
+
+    def _take_line(self, feed: _Feed, need_paren: bool, taken: list[_Logical]) -> list[_Tok] | None:
+        """The tokens of the next line with any, for a macro call that runs past its line (see
+        `ppmacros.More`): blank lines are skipped and a directive line ends the search."""
+        end = feed.pos
+        while end < len(feed.lines) and not feed.lines[end].text.strip():
+            end += 1
+        if end == len(feed.lines) or _DIRECTIVE_RE.match(feed.lines[end].text):
+            return None
+        line = feed.lines[end]
+        tokens = tokenize(line.text, 0, line.line)
+        if need_paren and tokens[0].text != "(":
+            return None
+        taken.extend(feed.lines[feed.pos : end + 1])
+        feed.pos = end + 1
+        tokens[0] = tokens[0]._replace(lead=" ")  # the line break between the two lines
+        return tokens
 
     # --- directives ---
 
@@ -462,31 +530,15 @@ class _Run:
         return handler(self, state, d)
 
     def _macro_name(self, d: _Directive) -> str:
-        tokens = _tokenize(d.rest, d.offset)
+        tokens = tokenize(d.rest, d.offset)
         if not tokens or tokens[0].kind != "id":
             col = tokens[0].col if tokens else d.col
             raise d.where.error(f"'#{d.name}' needs a macro name", col)
         return tokens[0].text
 
     def _d_define(self, state: _FileState, d: _Directive) -> str | None:
-        found = _NAME_AT_RE.match(d.rest)
-        name = found.group(1) if found else None
-        if found is None or name is None:
-            words = d.rest.split()
-            message = f"a macro name must be an identifier, not {words[0]!r}" if words else ""
-            raise d.where.error(message or "'#define' needs a name", d.col)
-        col = d.offset + found.start(1) + 1
-        if d.rest[found.end() :].startswith("("):
-            message = f"function-like macro {name!r} is not supported yet; only object-like ones"
-            raise d.where.error(message + " (#define NAME value) are", col, Code.UNSUPPORTED)
-        if name == "defined":
-            raise d.where.error("'defined' cannot be a macro name", col)
-        body = _tokenize(d.rest[found.end() :], d.offset + found.end())
-        for tok in body:
-            if tok.text == "##":
-                message = f"token pasting ('##') in macro {name!r} is not supported yet"
-                raise d.where.error(message, tok.col, Code.UNSUPPORTED)
-        self.macros[name] = _Macro(name, _body(body))
+        macro = parse_define(d.rest, d.offset, d.where)
+        self.macros[macro.name] = macro
         return ""
 
     def _d_undef(self, state: _FileState, d: _Directive) -> str | None:
@@ -504,7 +556,7 @@ class _Run:
         return d.text
 
     def _d_line(self, state: _FileState, d: _Directive) -> str | None:
-        tokens = [tok for tok in self._expand(_tokenize(d.rest, d.offset), d.where) if tok.text]
+        tokens = [tok for tok in self._expand(tokenize(d.rest, d.offset), d.where) if tok.text]
         number = tokens[0].text if tokens else ""
         if not number.isdigit() or len(number) > 10 or int(number) > 2**31 - 1:
             raise d.where.error("'#line' needs a line number", d.col)
@@ -565,8 +617,12 @@ class _Run:
         state.conds.pop()
         return ""
 
+    def _expand(self, tokens: list[_Tok], where: _Where) -> list[_Tok]:
+        """Expand a directive's tokens (a macro call in them must end on the line)."""
+        return self.expander.expand(tokens, where)
+
     def _condition(self, d: _Directive) -> bool:
-        tokens = self._replace_defined(_tokenize(d.rest, d.offset), d)
+        tokens = self._replace_defined(tokenize(d.rest, d.offset), d)
         expanded = [tok for tok in self._expand(tokens, d.where) if tok.kind != "empty"]
         if not expanded:
             raise d.where.error(f"'#{d.name}' needs an expression", d.col)
@@ -612,7 +668,7 @@ class _Run:
         spec = d.rest.strip()
         col = d.offset + len(d.rest) - len(d.rest.lstrip()) + 1
         if spec[:1] not in ('"', "<"):
-            spec = _render(self._expand(_tokenize(d.rest, d.offset), d.where)).strip()
+            spec = render(self._expand(tokenize(d.rest, d.offset), d.where)).strip()
         end = spec.find('"' if spec[:1] == '"' else ">", 1) if spec[:1] in ('"', "<") else -1
         if end < 0:
             raise d.where.error("'#include' expects a file name in quotes or angle brackets", col)

@@ -1,24 +1,50 @@
-"""The effect model (parameters, samplers, techniques, passes, states) and its builder."""
+"""The effect model (parameters, samplers, techniques, passes, typed states) and its builder.
 
-from fxcompat.effect.build import build, value_shape
+`build(typed, sink)` makes an `EffectModel` from a checked module; `states` holds every D3D9
+state as data; `report` turns a model into the plain data and text `fxcompat inspect` prints.
+"""
+
+from fxcompat.effect.build import build
+from fxcompat.effect.constants import NotConstant, constant_array, shape_value, value_shape
 from fxcompat.effect.model import (
+    Annotation,
+    AnnotationValue,
+    Color,
+    DefaultValue,
     EffectModel,
     Parameter,
     Pass,
+    Reference,
     RenderState,
     SamplerState,
     ShaderRef,
+    StateValue,
     Technique,
 )
+from fxcompat.effect.states import StateSpec, ValueKind, ValueType, render_state, sampler_field
 
 __all__ = [
+    "Annotation",
+    "AnnotationValue",
+    "Color",
+    "DefaultValue",
     "EffectModel",
+    "NotConstant",
     "Parameter",
     "Pass",
+    "Reference",
     "RenderState",
     "SamplerState",
     "ShaderRef",
+    "StateSpec",
+    "StateValue",
     "Technique",
+    "ValueKind",
+    "ValueType",
     "build",
+    "constant_array",
+    "render_state",
+    "sampler_field",
+    "shape_value",
     "value_shape",
 ]

@@ -1,246 +1,279 @@
-"""Building the effect model from a checked module: parameters with evaluated defaults,
-sampler states, techniques, passes, shaders and render states.
+"""Building the effect model from a checked module: parameters with evaluated defaults and
+typed annotations, sampler states, techniques, passes, shaders and typed render states.
 
-Defaults are evaluated here as constants (literals, constructors, `{...}` lists, unary minus,
-the checker's conversions, simple arithmetic); an initializer that is not constant leaves the
-parameter without a default and says so in a warning.
+Problems go to the caller's sink, located at the offending declaration or state: an unknown
+state is a warning naming it (kept, with a best-effort value), a value that does not fit its
+state is an error naming the state and what it accepts, and an initializer that is not constant
+leaves its parameter without a default and says why in a warning.
 """
 
 from __future__ import annotations
 
-from typing import Any
-
 import numpy as np
-import numpy.typing as npt
 
 from fxcompat import ast
 from fxcompat.diagnostics import Code, DiagnosticSink
+from fxcompat.effect.constants import (
+    Floats,
+    NotConstant,
+    annotation_value,
+    compile_argument,
+    constant_array,
+    shape_value,
+)
 from fxcompat.effect.model import (
-    AnnotationValue,
+    Annotation,
+    DefaultValue,
     EffectModel,
     Parameter,
     Pass,
+    Reference,
     RenderState,
     SamplerState,
     ShaderRef,
+    StateValue,
     Technique,
 )
+from fxcompat.effect.states import (
+    StateSpec,
+    ValueKind,
+    filter_parts,
+    render_state,
+    sampler_field,
+)
+from fxcompat.effect.values import BadValue, Refs, loose_value, state_value, value_text
 from fxcompat.typecheck import SymbolKind, TypedModule
-from fxcompat.types import Array, Matrix, Type, Vector, component_count
+from fxcompat.types import STRING, Sampler, Texture, Type, component_count, parse_builtin
 
-_SHADER_STATES = {"vertexshader": "vs", "pixelshader": "ps"}
-_PROFILE_STAGE = {"vs": "vs", "ps": "ps"}
-
-
-class NotConstant(Exception):
-    """An initializer that fxcompat cannot evaluate without running a shader."""
+_SHADER_STAGES = {"vertexshader": "vs", "pixelshader": "ps"}
+_STORAGE_CLASSES = ("uniform", "static", "extern", "shared", "volatile", "groupshared", "const")
+_MODIFIERS = ("row_major", "column_major")
 
 
 def build(typed: TypedModule, sink: DiagnosticSink, name: str = "effect") -> EffectModel:
     """The EffectModel of `typed`; problems go to `sink` (the caller raises on errors)."""
+    refs = _refs(typed)
     parameters: dict[str, Parameter] = {}
+    statics: dict[str, Parameter] = {}
     samplers: dict[str, SamplerState] = {}
+    env: dict[str, Floats] = {}
     for decl_name, decl in typed.global_decls.items():
         symbol = typed.globals[decl_name]
         if isinstance(decl.init, ast.SamplerStateBlock):
-            samplers[decl_name] = _sampler_state(decl, decl.init)
-        if symbol.kind is SymbolKind.GLOBAL:
-            parameters[decl_name] = _parameter(typed, decl, symbol.type, sink)
+            samplers[decl_name] = _sampler_state(decl.name, decl.init, refs, sink)
+        elif isinstance(symbol.type, Sampler):
+            samplers[decl_name] = SamplerState(decl.name, None, {}, (), decl.span)
+        parameter = _parameter(decl, symbol.type, env, sink)
+        target = statics if symbol.kind is SymbolKind.STATIC else parameters
+        target[decl_name] = parameter
+        _remember_constant(parameter, env)
     nodes = [t for t in typed.module.decls if isinstance(t, ast.Technique)]
-    techniques = tuple(_technique(typed, t, i, sink) for i, t in enumerate(nodes))
+    techniques = tuple(_technique(typed, t, i, refs, sink) for i, t in enumerate(nodes))
     if not techniques:
         sink.error(Code.UNKNOWN_ENTRY, "the effect declares no technique", typed.module.span)
-    return EffectModel(parameters, samplers, techniques, typed, name)
+    return EffectModel(parameters, samplers, techniques, typed, name, statics)
+
+
+def _refs(typed: TypedModule) -> dict[str, str]:
+    """What each global declares, for `<T>` / `(S)` and parameter-bound states."""
+    kinds: dict[str, str] = {}
+    for name, symbol in typed.globals.items():
+        if symbol.kind not in (SymbolKind.GLOBAL, SymbolKind.STATIC):
+            continue
+        if isinstance(symbol.type, Texture):
+            kinds[name] = "texture"
+        elif isinstance(symbol.type, Sampler):
+            kinds[name] = "sampler"
+        elif component_count(symbol.type):
+            kinds[name] = "value"
+    return kinds
 
 
 # ---- parameters ------------------------------------------------------------------------------
 
 
-def _parameter(typed: TypedModule, decl: ast.VarDecl, t: Type, sink: DiagnosticSink) -> Parameter:
-    default = None
-    if decl.init is not None and not isinstance(decl.init, ast.SamplerStateBlock):
+def _parameter(
+    decl: ast.VarDecl, t: Type, env: dict[str, Floats], sink: DiagnosticSink
+) -> Parameter:
+    storage, modifiers = _storage(decl)
+    return Parameter(
+        decl.name,
+        t,
+        decl.semantic,
+        annotations_of(decl.annotations, sink),
+        _default(decl, t, env, sink),
+        decl.span,
+        storage,
+        modifiers,
+        _register_text(decl.register),
+    )
+
+
+def _storage(decl: ast.VarDecl) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """(storage classes, matrix-order modifiers) as written, without repeats."""
+    written = (*decl.storage, *decl.type.modifiers)
+    storage = tuple(dict.fromkeys(w for w in written if w in _STORAGE_CLASSES))
+    if not {"uniform", "static", "extern", "groupshared"} & set(storage):
+        storage = ("uniform", *storage)  # a global without a storage class is a uniform
+    return storage, tuple(dict.fromkeys(w for w in written if w in _MODIFIERS))
+
+
+def _default(
+    decl: ast.VarDecl, t: Type, env: dict[str, Floats], sink: DiagnosticSink
+) -> DefaultValue | None:
+    init = decl.init
+    if init is None or isinstance(init, ast.SamplerStateBlock):
+        return None
+    if t == STRING and isinstance(init, ast.StringLiteral):
+        return init.value
+    try:
+        return shape_value(constant_array(init, env), t)
+    except NotConstant as exc:
+        sink.warn(Code.UNSUPPORTED, f"default of {decl.name!r} is not constant: {exc}", decl.span)
+        return None
+
+
+def _remember_constant(parameter: Parameter, env: dict[str, Floats]) -> None:
+    # Later initializers may use a const or static global's value (`float TwoPi = PI * 2;`).
+    constant = "const" in parameter.storage or "static" in parameter.storage
+    if constant and isinstance(parameter.default, np.ndarray):
+        env[parameter.name] = parameter.default.reshape(-1)
+
+
+def _register_text(register: ast.Register | None) -> str | None:
+    if register is None:
+        return None
+    return f"{register.kind}({', '.join(register.args)})"
+
+
+def annotations_of(
+    nodes: tuple[ast.Annotation, ...], sink: DiagnosticSink
+) -> dict[str, Annotation]:
+    """Typed annotations by name; one that does not fit its type is kept as text, with a warning."""
+    out: dict[str, Annotation] = {}
+    for node in nodes:
+        t = parse_builtin(node.type.name, node.type.params)
         try:
-            default = shape_default(constant_values(decl.init), t)
+            value = annotation_value(t, node.value)
         except NotConstant as exc:
-            sink.warn(
-                Code.UNSUPPORTED, f"default of {decl.name!r} is not constant: {exc}", decl.span
-            )
-    annotations = {a.name: _annotation_value(a.value) for a in decl.annotations}
-    return Parameter(decl.name, t, decl.semantic, annotations, default, decl.span)
+            sink.warn(Code.UNSUPPORTED, f"annotation {node.name!r}: {exc}", node.span)
+            value = value_text(node.value)
+        out[node.name] = Annotation(node.name, t or STRING, value, node.span)
+    return out
 
 
-def constant_values(expr: Any) -> list[float]:
-    """The scalar components of a constant expression, in HLSL (row-major) order."""
-    if isinstance(expr, ast.Literal):
-        return [float(expr.value)]
-    if isinstance(expr, ast.Constructor | ast.InitList):
-        items = expr.args if isinstance(expr, ast.Constructor) else expr.items
-        return [v for item in items for v in constant_values(item)]
-    if isinstance(expr, ast.UnaryOp) and expr.op in "-+":
-        sign = -1.0 if expr.op == "-" else 1.0
-        return [sign * v for v in constant_values(expr.operand)]
-    if isinstance(expr, ast.Convert | ast.Cast):
-        return constant_values(expr.operand)
-    if isinstance(expr, ast.BinaryOp) and expr.op in "+-*/":
-        return _constant_binary(expr)
-    raise NotConstant(f"{type(expr).__name__} is not a constant expression")
+# ---- states --------------------------------------------------------------------------------
 
 
-def _constant_binary(expr: ast.BinaryOp) -> list[float]:
-    left, right = constant_values(expr.left), constant_values(expr.right)
-    if len(left) == 1:
-        left = left * len(right)
-    if len(right) == 1:
-        right = right * len(left)
-    return [_apply(expr.op, a, b) for a, b in zip(left, right, strict=False)]
-
-
-def _apply(op: str, a: float, b: float) -> float:
-    if op == "+":
-        return a + b
-    if op == "-":
-        return a - b
-    if op == "*":
-        return a * b
-    # Division by zero in a default follows IEEE arithmetic, as the GPU's would.
-    return a / b if b else float("nan") if a == 0 else float("inf") if a > 0 else float("-inf")
-
-
-def shape_default(values: list[float], t: Type) -> npt.NDArray[np.float64]:
-    """Arrange flat component values as the parameter's numpy shape (scalars splat)."""
-    count = component_count(t)
-    if len(values) == 1 and count > 1:
-        values = values * count
-    if len(values) < count:
-        raise NotConstant(f"needs {count} values, the initializer gives {len(values)}")
-    array = np.asarray(values[:count], dtype=np.float64)
-    return array.reshape(value_shape(t))
-
-
-def value_shape(t: Type) -> tuple[int, ...]:
-    """numpy shape of a parameter value: () scalar, (n,) vector, (r, c) matrix, arrays prefix."""
-    if isinstance(t, Vector):
-        return (t.size,)
-    if isinstance(t, Matrix):
-        return (t.rows, t.cols)
-    if isinstance(t, Array):
-        return (t.length, *value_shape(t.element))
-    return ()
-
-
-def _annotation_value(expr: Any) -> AnnotationValue:
-    if isinstance(expr, ast.StringLiteral):
-        return expr.value
-    if isinstance(expr, ast.Name):
-        return expr.ident
+def _typed_state(
+    node: ast.StateAssign, spec: StateSpec | None, what: str, refs: Refs, sink: DiagnosticSink
+) -> RenderState:
+    """One assignment typed against `spec`; unknown states and bad values are reported."""
+    text = value_text(node.value)
+    if spec is None:
+        sink.warn(Code.UNSUPPORTED, f"unknown {what} {node.name!r}", node.span)
+        value = loose_value(node.value, refs)
+        return RenderState(node.name, node.index, value, text, None, node.span)
+    index = _checked_index(node, spec, what, sink)
     try:
-        values = constant_values(expr)
-    except NotConstant:
-        return "<expression>"
-    return values[0] if len(values) == 1 else tuple(values)
+        value = state_value(spec.type, node.value, refs)
+    except BadValue as exc:
+        detail = f" ({exc})" if str(exc) else ""
+        message = (
+            f"invalid value {text!r} for {what} {spec.name!r}{detail}; "
+            f"expected {spec.type.allowed()}"
+        )
+        sink.error(exc.code, message, node.span)
+        value = None
+    return RenderState(spec.name, index, value, text, spec.type, node.span)
 
 
-# ---- samplers --------------------------------------------------------------------------------
+def _checked_index(
+    node: ast.StateAssign, spec: StateSpec, what: str, sink: DiagnosticSink
+) -> int | None:
+    if spec.indices is None:
+        if node.index is not None:
+            sink.error(Code.BAD_INDEX, f"{what} {spec.name!r} takes no index", node.span)
+        return None
+    index = 0 if node.index is None else node.index  # `Texture = <T>` in a pass is stage 0
+    if index not in spec.indices:
+        last = spec.indices[-1]
+        sink.error(
+            Code.INDEX_OUT_OF_BOUNDS,
+            f"{what} {spec.name}[{index}]: the index must be 0-{last}",
+            node.span,
+        )
+    return index
 
 
-def _sampler_state(decl: ast.VarDecl, block: ast.SamplerStateBlock) -> SamplerState:
-    texture = None
-    states: dict[str, str | float] = {}
-    for state in block.states:
-        if state.name.lower() == "texture":
-            texture = _texture_name(state.value)
-        else:
-            states[_canonical_state(state.name)] = state_value(state.value)
-    return SamplerState(decl.name, texture, states, block.span)
-
-
-def _texture_name(value: Any) -> str | None:
-    if isinstance(value, ast.TextureRef):
-        return value.name
-    if isinstance(value, ast.Name):  # Texture = (Name), MonoGame's other spelling
-        return value.ident
-    return None
-
-
-_CANONICAL = {
-    n.lower(): n
-    for n in (
-        "MinFilter MagFilter MipFilter Filter AddressU AddressV AddressW BorderColor "
-        "MaxAnisotropy MaxMipLevel MipLodBias MaxLod MinLod"
-    ).split()
-}
-
-
-def _canonical_state(name: str) -> str:
-    return _CANONICAL.get(name.lower(), name)
-
-
-def state_value(value: Any) -> str | float:
-    """A state's right-hand side as a lower-cased word, a number, or 'a|b' for flag sets."""
-    if isinstance(value, ast.Name):
-        return value.ident.lower()
-    if isinstance(value, ast.Literal):
-        return float(value.value) if value.kind != "bool" else str(value.text).lower()
-    if isinstance(value, ast.BinaryOp) and value.op == "|":
-        return f"{state_value(value.left)}|{state_value(value.right)}"
-    if isinstance(value, ast.NullValue):
-        return "null"
-    if isinstance(value, ast.UnaryOp) and value.op == "-":
-        inner = state_value(value.operand)
-        return -inner if isinstance(inner, float) else f"-{inner}"
-    if isinstance(value, ast.Convert):
-        return state_value(value.operand)
-    try:
-        values = constant_values(value)
-    except NotConstant:
-        return "<expression>"
-    return values[0]
+def _sampler_state(
+    name: str, block: ast.SamplerStateBlock, refs: Refs, sink: DiagnosticSink
+) -> SamplerState:
+    fields = tuple(
+        _typed_state(f, sampler_field(f.name), "sampler state", refs, sink) for f in block.states
+    )
+    texture: str | None = None
+    states: dict[str, StateValue] = {}
+    reduction: str | None = None
+    for field in fields:
+        if field.name == "Texture":
+            texture = field.value.name if isinstance(field.value, Reference) else None
+            continue
+        states[field.name] = field.value
+        if field.name == "Filter" and isinstance(field.value, str):
+            # A D3D10 Filter (or MonoGame's Filter = Linear) sets all three D3D9 filters.
+            min_, mag, mip, reduction = filter_parts(field.value)
+            states.update(MinFilter=min_, MagFilter=mag, MipFilter=mip)
+    return SamplerState(name, texture, states, fields, block.span, reduction)
 
 
 # ---- techniques ------------------------------------------------------------------------------
 
 
 def _technique(
-    typed: TypedModule, node: ast.Technique, index: int, sink: DiagnosticSink
+    typed: TypedModule, node: ast.Technique, index: int, refs: Refs, sink: DiagnosticSink
 ) -> Technique:
-    passes = tuple(_pass(typed, p, index, sink) for index, p in enumerate(node.passes))
-    annotations = {a.name: _annotation_value(a.value) for a in node.annotations}
+    passes = tuple(_pass(typed, p, i, refs, sink) for i, p in enumerate(node.passes))
     name = node.name or f"Technique{index}"
-    return Technique(name, passes, annotations, node.span)
+    return Technique(name, passes, annotations_of(node.annotations, sink), node.span)
 
 
-def _pass(typed: TypedModule, node: ast.Pass, index: int, sink: DiagnosticSink) -> Pass:
+def _pass(typed: TypedModule, node: ast.Pass, index: int, refs: Refs, sink: DiagnosticSink) -> Pass:
     shaders: dict[str, ShaderRef | None] = {"vs": None, "ps": None}
     states = []
     for state in node.states:
-        stage = _SHADER_STATES.get(state.name.lower())
-        if stage is None:
-            states.append(RenderState(state.name, _render_value(state.value), state.span))
-        elif isinstance(state.value, ast.CompileShader):
-            shaders[stage] = _shader(typed, stage, state.value, sink)
-    annotations = {a.name: _annotation_value(a.value) for a in node.annotations}
+        spec = render_state(state.name)
+        if spec is None or spec.type.kind is not ValueKind.SHADER:
+            states.append(_typed_state(state, spec, "render state", refs, sink))
+        else:
+            stage = _SHADER_STAGES[spec.name.lower()]
+            shaders[stage] = _shader_state(typed, stage, spec, state, sink)
     return Pass(
         node.name or f"P{index}",
         shaders["vs"],
         shaders["ps"],
         tuple(states),
-        annotations,
+        annotations_of(node.annotations, sink),
         node.span,
     )
 
 
-def _render_value(value: Any) -> str | float | bool:
-    result = state_value(value)
-    if result in ("true", "false"):
-        return result == "true"
-    return result
+def _shader_state(
+    typed: TypedModule, stage: str, spec: StateSpec, state: ast.StateAssign, sink: DiagnosticSink
+) -> ShaderRef | None:
+    """`VertexShader = compile vs_2_0 VS();` or `= NULL`; shader variables are not supported."""
+    if isinstance(state.value, ast.CompileShader):
+        return _shader(typed, stage, state.value, sink)
+    if not isinstance(state.value, ast.NullValue):
+        message = f"{spec.name} = {value_text(state.value)}: only `compile` or NULL is supported"
+        sink.error(Code.UNSUPPORTED, message, state.span)
+    return None
 
 
 def _shader(
     typed: TypedModule, stage: str, node: ast.CompileShader, sink: DiagnosticSink
 ) -> ShaderRef:
-    profile_stage = node.profile[:2].lower()
-    if _PROFILE_STAGE.get(profile_stage) != stage:
+    if node.profile[:2].lower() != stage:
         sink.error(
             Code.UNKNOWN_ENTRY,
             f"profile {node.profile!r} does not compile a {stage.upper()} shader",
@@ -251,9 +284,7 @@ def _shader(
     args = []
     for arg in node.args:
         try:
-            values = constant_values(arg)
+            args.append(compile_argument(arg))
         except NotConstant:
             sink.error(Code.UNSUPPORTED, "compile-time arguments must be constants", arg.span)
-            continue
-        args.append(values[0] if len(values) == 1 else tuple(values))
     return ShaderRef(stage, node.profile, node.entry, tuple(args), node.span)

@@ -13,7 +13,17 @@ from dataclasses import dataclass, field
 from fxcompat.diagnostics import Code, Diagnostic, DiagnosticSink
 from fxcompat.effect.model import EffectModel, Pass, ShaderRef
 from fxcompat.glsl.generator import GLSL330, Naming
-from fxcompat.glsl.interface import EntryWrapper, Interface, SamplerBinding, Uniform, Varying
+from fxcompat.glsl.interface import (
+    FIXED_FUNCTION_NOTE,
+    PASSTHROUGH_NOTE,
+    EntryWrapper,
+    Interface,
+    SamplerBinding,
+    Uniform,
+    Varying,
+    fixed_function_pixel,
+    passthrough_vertex,
+)
 from fxcompat.glsl.lower import combined_sampler_name
 from fxcompat.glsl.program import (
     choose_names,
@@ -85,22 +95,33 @@ def translate_pass(
     model: EffectModel, technique: str, p: Pass, sink: DiagnosticSink, file_ids: dict[str, int]
 ) -> PassGLSL | None:
     typed: TypedModule = model.typed
-    if p.vertex is None or p.pixel is None:
-        sink.error(
-            Code.UNSUPPORTED,
-            f"pass {p.name!r} needs both a vertex and a pixel shader on GLSL 330",
-            p.span,
-        )
+    if p.vertex is None and p.pixel is None:
+        sink.error(Code.UNSUPPORTED, f"pass {p.name!r} has neither a vertex nor a pixel shader",
+                   p.span)  # fmt: skip
         return None
-    vs_info, ps_info = typed.function(p.vertex.entry), typed.function(p.pixel.entry)
-    if vs_info is None or ps_info is None:
+    vs_info = typed.function(p.vertex.entry) if p.vertex else None
+    ps_info = typed.function(p.pixel.entry) if p.pixel else None
+    if (p.vertex and vs_info is None) or (p.pixel and ps_info is None):
         return None  # the effect builder already reported the missing entry point
     interface = Interface()
-    vertex, vs_naming = _stage(model, p.vertex, vs_info, interface, sink, file_ids, None)
+    notes: list[str] = []
+    renames: dict[str, str] = {}
+    if p.vertex and vs_info:
+        vertex, vs_naming = _stage(model, p.vertex, vs_info, interface, sink, file_ids, None)
+        renames.update(vs_naming.renames)
+    else:
+        assert ps_info is not None
+        vertex = passthrough_vertex(ps_info, interface)
+        notes.append(PASSTHROUGH_NOTE)
     varyings = {v.semantic: v for v in interface.varyings}
-    fragment, ps_naming = _stage(model, p.pixel, ps_info, interface, sink, file_ids, varyings)
-    interface.renames = {**vs_naming.renames, **ps_naming.renames}
-    adaptations = _adaptations(typed, interface, p)
+    if p.pixel and ps_info:
+        fragment, ps_naming = _stage(model, p.pixel, ps_info, interface, sink, file_ids, varyings)
+        renames.update(ps_naming.renames)
+    else:
+        fragment = fixed_function_pixel(varyings, interface)
+        notes.append(FIXED_FUNCTION_NOTE)
+    interface.renames = renames
+    adaptations = (*_adaptations(typed, interface, p), *notes)
     return PassGLSL(technique, p.name, vertex, fragment, interface, adaptations)
 
 

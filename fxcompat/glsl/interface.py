@@ -332,3 +332,61 @@ def _constant(value: object, t: Type) -> str:
 
 def _is_integer(t: Type) -> bool:
     return isinstance(t, Scalar | Vector) and not t.kind.is_float
+
+
+# ---- passes with one shader ------------------------------------------------------------------
+
+PASSTHROUGH_NOTE = (
+    "the pass has no vertex shader: SpriteBatch's role is taken by a pass-through vertex shader "
+    "(POSITION0 as given, in clip space; COLOR/TEXCOORD inputs carried to the pixel shader)"
+)
+FIXED_FUNCTION_NOTE = (
+    "the pass has no pixel shader: D3D9's fixed-function default is emulated (the vertex "
+    "shader's COLOR0, or opaque white)"
+)
+
+
+def passthrough_vertex(pixel: FunctionInfo, interface: Interface) -> str:
+    """GLSL for the vertex stage a pixel-shader-only pass gets (the way SpriteBatch feeds a
+    post-process effect): every varying the pixel shader reads comes from an attribute."""
+    slots = [s for p in pixel.params if "out" not in p.modifiers
+             for s in _slots(p.name, p.type, p.semantic)]  # fmt: skip
+    wanted = {s.semantic: s.type for s in slots if s.semantic not in _PIXEL_BUILTINS}
+    decls = ["layout(location = 0) in vec4 a_POSITION0;"]
+    interface.attributes.append(Attribute("POSITION0", "a_POSITION0", "vec4", 4, 0))
+    body = ["    vec4 fx_position = a_POSITION0;", f"    gl_Position = {POSITION_FIXUP};"]
+    for location, (semantic, t) in enumerate(wanted.items(), start=1):
+        glsl = glsl_type(t)
+        decls.append(f"layout(location = {location}) in {glsl} a_{semantic};")
+        decls.append(f"out {glsl} v_{semantic};")
+        interface.attributes.append(
+            Attribute(semantic, f"a_{semantic}", glsl, component_count(t), location)
+        )
+        interface.varyings.append(Varying(semantic, f"v_{semantic}", glsl, False, t))
+        body.append(f"    v_{semantic} = a_{semantic};")
+    return "\n".join(["#version 330 core", "", *decls, "", "void main()", "{", *body, "}", ""])
+
+
+def fixed_function_pixel(varyings: dict[str, Varying], interface: Interface) -> str:
+    """GLSL for the pixel stage of a pass with `PixelShader = NULL`: the diffuse colour."""
+    colour = varyings.get("COLOR0")
+    decls = ["layout(location = 0) out vec4 o_COLOR0;"]
+    value = "vec4(1.0)"
+    if colour is not None:
+        decls.insert(0, f"in {colour.glsl_type} {colour.name};")
+        value = _converted(colour.name, colour.type, FLOAT4)
+    interface.outputs.append(FragmentOutput("COLOR0", "o_COLOR0", 0))
+    lines = [
+        "#version 330 core",
+        "",
+        *decls,
+        "",
+        "void main()",
+        "{",
+        f"    o_COLOR0 = {value};",
+        "}",
+    ]
+    return "\n".join(lines) + "\n"
+
+
+_PIXEL_BUILTINS = {"POSITION0", "SV_POSITION0", "VPOS0", "VFACE0"}

@@ -241,7 +241,8 @@ def lower_call(expr: ast.Call, typed: TypedModule) -> Any:
     assert isinstance(target, IntrinsicCall)
     if target.intrinsic.special == "mul":
         return lower_mul(expr, typed)
-    return GlslTemplate(target.intrinsic.glsl, expr.args, span=expr.span)
+    template = target.match.glsl or target.intrinsic.glsl
+    return GlslTemplate(template, expr.args, span=expr.span)
 
 
 def lower_mul(expr: ast.Call, typed: TypedModule) -> Any:
@@ -305,6 +306,12 @@ def lower_binary(expr: ast.BinaryOp, typed: TypedModule) -> Any:
     operand = typed.type_of(expr.left)
     if isinstance(operand, Vector) and operand.size > 1 and expr.op in _VECTOR_COMPARE:
         return GlslCall(_VECTOR_COMPARE[expr.op], (expr.left, expr.right), span=expr.span)
+    if isinstance(operand, Vector) and operand.size > 1 and expr.op in ("||", "&&"):
+        # Component-wise in HLSL; GLSL's || and && take scalars only.
+        n = operand.size
+        bits = "|" if expr.op == "||" else "&"
+        left, right = GlslCall(f"uvec{n}", (expr.left,)), GlslCall(f"uvec{n}", (expr.right,))
+        return GlslCall(f"bvec{n}", (GlslOp(bits, left, right),), span=expr.span)
     if isinstance(operand, Matrix) and expr.op == "*":
         return GlslCall("matrixCompMult", (expr.left, expr.right), span=expr.span)
     if expr.op == "%" and isinstance(operand, Scalar | Vector) and operand.kind.is_float:

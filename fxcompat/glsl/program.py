@@ -66,6 +66,13 @@ def _helper_frexp(t: str) -> str:
     return f"{t} fx_frexp({t} x, out {t} e) {{ e = {exponent}; return x * exp2(-e); }}"
 
 
+def _helper_isfinite(t: str) -> str:
+    # Finite means |x| <= FLT_MAX; NaN compares false, so it is not finite either.
+    if t == "float":
+        return "bool fx_isfinite(float x) { return abs(x) <= 3.402823466e+38; }"
+    return f"b{t} fx_isfinite({t} x) {{ return lessThanEqual(abs(x), {t}(3.402823466e+38)); }}"
+
+
 def _helper_lit(t: str) -> str:
     if t != "float":
         return ""
@@ -81,6 +88,7 @@ HELPERS = {
     "fx_clip": _helper_clip,
     "fx_frexp": _helper_frexp,
     "fx_lit": _helper_lit,
+    "fx_isfinite": _helper_isfinite,
 }
 TRUTH_HELPERS = {"fx_any": "any", "fx_all": "all"}
 

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from fxcompat.diagnostics import Code, DiagnosticSink, FxError
-from fxcompat.effect.model import Pass, SamplerState
+from fxcompat.effect.model import Color, Pass, Reference, SamplerState
 
 GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL = 0x0200, 0x0201, 0x0202, 0x0203
 GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS = 0x0204, 0x0205, 0x0206, 0x0207
@@ -76,13 +76,24 @@ class PassStates:
 
 
 def resolve_pass_states(p: Pass, sink: DiagnosticSink) -> PassStates:
-    """PassStates for `p`; states not yet modelled are reported to `sink` as warnings."""
-    values = {s.name.lower(): s.value for s in p.states}
+    """PassStates for `p`; states not yet modelled are reported to `sink` as warnings.
+
+    Values come typed from the effect model (bools, lower-case enum names); the builder has
+    already warned about unknown states, so only known ones are reported here.
+    """
+    values: dict[str, Any] = {}
     for state in p.states:
         if state.name.lower() not in MODELLED:
-            sink.warn(
-                Code.UNSUPPORTED, f"render state {state.name!r} is not applied yet", state.span
+            if state.known:
+                message = f"render state {state.name!r} is not applied yet"
+                sink.warn(Code.UNSUPPORTED, message, state.span)
+        elif isinstance(state.value, Reference):
+            message = (
+                f"render state {state.name!r} bound to {state.value.name!r} is not applied yet"
             )
+            sink.warn(Code.UNSUPPORTED, message, state.span)
+        else:
+            values[state.name.lower()] = state.value
     return PassStates(
         cull=_cull(values.get("cullmode", "ccw")),
         depth_test=_flag(values.get("zenable", True)),
@@ -98,7 +109,7 @@ def resolve_pass_states(p: Pass, sink: DiagnosticSink) -> PassStates:
 
 
 def _flag(value: Any) -> bool:
-    return value is True or value in ("true", 1.0)
+    return value is True
 
 
 def _cull(value: Any) -> str | None:
@@ -165,7 +176,7 @@ class SamplerSettings:
 
 def resolve_sampler(state: SamplerState | None) -> SamplerSettings:
     """GL sampler settings for a sampler_state block, with XNA's SamplerState defaults."""
-    fields = state.states if state else {}
+    fields: dict[str, Any] = dict(state.states) if state else {}
     min_f = _filter(fields.get("MinFilter", "linear"))
     mag_f = _filter(fields.get("MagFilter", "linear"))
     mip_f = str(fields.get("MipFilter", "linear")).lower()
@@ -207,9 +218,7 @@ def _address(value: Any, state: SamplerState | None, axis: str) -> str:
 
 
 def _border(value: Any) -> tuple[float, float, float, float]:
-    """D3D BorderColor is a D3DCOLOR, 0xAARRGGBB."""
-    if not isinstance(value, float):
+    """The model gives BorderColor as an RGBA Color (from a D3DCOLOR or a float4)."""
+    if not isinstance(value, Color):
         return (0.0, 0.0, 0.0, 0.0)
-    argb = int(value)
-    a, r, g, b = ((argb >> s) & 0xFF for s in (24, 16, 8, 0))
-    return (r / 255.0, g / 255.0, b / 255.0, a / 255.0)
+    return (value.r, value.g, value.b, value.a)

@@ -37,6 +37,7 @@ class Match:
     result: Type
     cost: int = 0
     truncated: bool = False
+    glsl: str | None = None  # the matched overload's own template, if it has one
 
 
 class NoMatch(Exception):
@@ -71,7 +72,8 @@ def _match_overload(overload: Overload, args: Sequence[Type]) -> Match:
             raise NoMatch(f"cannot convert argument of type '{arg}' to '{param}'")
         truncated |= conversion.loss is Loss.TRUNCATE
         cost += conversion.loss is not Loss.NONE
-    return Match(params, _result_type(overload.returns, unified), cost, truncated)
+    result = _result_type(overload.returns, unified)
+    return Match(params, result, cost, truncated, overload.glsl)
 
 
 def _unify_generic(overload: Overload, args: Sequence[Type]) -> dict[str, Numeric]:

@@ -24,8 +24,10 @@ from dataclasses import dataclass
 
 @dataclass(frozen=True, slots=True)
 class Overload:
+    # glsl: this overload's own template, where it differs from the intrinsic's.
     params: tuple[str, ...]
     returns: str
+    glsl: str | None = None
 
 
 @dataclass(frozen=True, slots=True)
@@ -43,6 +45,12 @@ class Intrinsic:
 def _one(name: str, params: str, returns: str, glsl: str, **extra: object) -> Intrinsic:
     overload = Overload(tuple(params.split()) if params else (), returns)
     return Intrinsic(name, (overload,), glsl, **extra)  # type: ignore[arg-type]
+
+
+def _many(name: str, *overloads: tuple[str, str, str], **extra: object) -> Intrinsic:
+    """An intrinsic with several overloads, each (params, returns, glsl template)."""
+    table = tuple(Overload(tuple(p.split()), r, g) for p, r, g in overloads)
+    return Intrinsic(name, table, table[0].glsl or "", **extra)  # type: ignore[arg-type]
 
 
 def _unary(name: str, glsl: str | None = None) -> Intrinsic:
@@ -77,7 +85,15 @@ _ENTRIES = [
     _one("smoothstep", "T T T", "T", "smoothstep({0}, {1}, {2})"),
     _one("ldexp", "T T", "T", "({0} * exp2({1}))"),
     _one("isnan", "T", "B", "isnan({0})"),
+    _one("modf", "T T", "T", "modf({0}, {1})"),
+    _one("frexp", "T T", "T", "fx_frexp({0}, {1})"),
+    _one("sincos", "T T T", "void", "({1} = sin({0}), {2} = cos({0}))"),
+    _one("lit", "float float float", "float4", "fx_lit({0}, {1}, {2})"),
+    _one("dst", "float4 float4", "float4", "vec4(1.0, {0}.y * {1}.y, {0}.z, {1}.w)"),
+    # fxc's own scaling: a colour's bytes, swizzled from D3DCOLOR's BGRA order.
+    _one("D3DCOLORtoUBYTE4", "float4", "int4", "ivec4({0}.zyxw * 255.001953)"),
     _one("isinf", "T", "B", "isinf({0})"),
+    _one("isfinite", "T", "B", "fx_isfinite({0})"),
     _one("any", "N", "SB", "fx_any({0})"),
     _one("all", "N", "SB", "fx_all({0})"),
     # ---- geometry
@@ -94,10 +110,28 @@ _ENTRIES = [
     _one("determinant", "T", "S", "determinant({0})", special="determinant"),
     # ---- textures (D3D9 combined samplers)
     _one("tex1D", "sampler1D float", "float4", "texture({0}, {1})", stages=("ps",)),
-    _one("tex2D", "sampler2D float2", "float4", "texture({0}, {1})", stages=("ps",)),
+    _many(
+        "tex2D",
+        ("sampler2D float2", "float4", "texture({0}, {1})"),
+        ("sampler2D float2 float2 float2", "float4", "textureGrad({0}, {1}, {2}, {3})"),
+        stages=("ps",),
+    ),
     _one("tex3D", "sampler3D float3", "float4", "texture({0}, {1})", stages=("ps",)),
     _one("texCUBE", "samplerCUBE float3", "float4", "texture({0}, {1})", stages=("ps",)),
     _one("tex2Dlod", "sampler2D float4", "float4", "textureLod({0}, {1}.xy, {1}.w)"),
+    _one("tex1Dlod", "sampler1D float4", "float4", "textureLod({0}, {1}.x, {1}.w)"),
+    _one("tex3Dlod", "sampler3D float4", "float4", "textureLod({0}, {1}.xyz, {1}.w)"),
+    _one("tex1Dproj", "sampler1D float4", "float4", "textureProj({0}, {1}.xw)", stages=("ps",)),
+    _one("tex3Dproj", "sampler3D float4", "float4", "textureProj({0}, {1})", stages=("ps",)),
+    # A cube map is sampled by direction, which dividing by w does not change.
+    _one("texCUBEproj", "samplerCUBE float4", "float4", "texture({0}, {1}.xyz)", stages=("ps",)),
+    _one(
+        "texCUBEbias",
+        "samplerCUBE float4",
+        "float4",
+        "texture({0}, {1}.xyz, {1}.w)",
+        stages=("ps",),
+    ),
     _one("texCUBElod", "samplerCUBE float4", "float4", "textureLod({0}, {1}.xyz, {1}.w)"),
     _one("tex2Dbias", "sampler2D float4", "float4", "texture({0}, {1}.xy, {1}.w)", stages=("ps",)),
     _one("tex2Dproj", "sampler2D float4", "float4", "textureProj({0}, {1})", stages=("ps",)),

@@ -1,0 +1,338 @@
+"""An effect model as plain data and as text: what `fxcompat inspect` prints.
+
+`describe(model, uses)` gives JSON-ready data (dicts in a fixed key order, lists, numbers,
+strings); `render_text(model, uses)` the same content for people. `uses` says which parameters
+and samplers each pass reads. That comes from the pass's translation, which `effect/` does not
+import (the pipeline points the other way), so the caller passes it in as `PassUse`s keyed by
+(technique, pass).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from fxcompat.effect.model import (
+    Annotation,
+    Color,
+    DefaultValue,
+    EffectModel,
+    Parameter,
+    Pass,
+    Reference,
+    RenderState,
+    SamplerState,
+    ShaderRef,
+    StateValue,
+)
+from fxcompat.effect.states import TEXFILTER, ValueKind, ValueType
+from fxcompat.types import Array, Kind, Struct, Type, kind_of
+
+
+@dataclass(frozen=True, slots=True)
+class PassUse:
+    # What one pass's shaders read: parameter names (uniforms), and (sampler, texture) pairs.
+    parameters: tuple[str, ...]
+    samplers: tuple[tuple[str, str | None], ...]
+
+
+Uses = Mapping[tuple[str, str], PassUse]
+
+
+# ---- plain data ----------------------------------------------------------------------------
+
+
+def describe(model: EffectModel, uses: Uses | None = None) -> dict[str, Any]:
+    """The model as JSON-ready data; `uses` adds each pass's `uses` entry."""
+    values = [p for p in model.parameters.values() if not (p.is_texture or p.is_sampler)]
+    return {
+        "effect": model.name,
+        "parameters": [_parameter(p) for p in values],
+        "statics": [_parameter(p) for p in model.statics.values()],
+        "textures": [_texture(model, p) for p in model.textures.values()],
+        "samplers": [_sampler(model, s) for s in model.samplers.values()],
+        "techniques": [
+            {
+                "name": t.name,
+                "annotations": _annotations(t.annotations),
+                "passes": [_pass(p, (uses or {}).get((t.name, p.name))) for p in t.passes],
+            }
+            for t in model.techniques
+        ],
+    }
+
+
+def _parameter(p: Parameter) -> dict[str, Any]:
+    return {
+        "name": p.name,
+        "type": str(p.type),
+        "storage": list(p.storage),
+        "modifiers": list(p.modifiers),
+        "semantic": p.semantic,
+        "register": p.register,
+        "default": None if p.default is None else _default_data(p.default, p.type),
+        "annotations": _annotations(p.annotations),
+    }
+
+
+def _texture(model: EffectModel, p: Parameter) -> dict[str, Any]:
+    readers = [s.name for s in model.samplers.values() if s.texture == p.name]
+    return {
+        "name": p.name,
+        "type": str(p.type),
+        "semantic": p.semantic,
+        "annotations": _annotations(p.annotations),
+        "read_by": readers,
+    }
+
+
+def _sampler(model: EffectModel, s: SamplerState) -> dict[str, Any]:
+    declared = model.parameters.get(s.name) or model.statics.get(s.name)
+    return {
+        "name": s.name,
+        "type": str(declared.type) if declared else "sampler",
+        "texture": s.texture,
+        "states": {name: _value_data(value) for name, value in s.states.items()},
+        "reduction": s.reduction,
+        "fields": [_state(f) for f in s.fields],
+        "annotations": _annotations(declared.annotations) if declared else [],
+    }
+
+
+def _pass(p: Pass, use: PassUse | None) -> dict[str, Any]:
+    return {
+        "name": p.name,
+        "annotations": _annotations(p.annotations),
+        "vertex_shader": _shader(p.vertex),
+        "pixel_shader": _shader(p.pixel),
+        "render_states": [_state(s) for s in p.states],
+        "uses": None
+        if use is None
+        else {
+            "parameters": list(use.parameters),
+            "samplers": [{"sampler": s, "texture": t} for s, t in use.samplers],
+        },
+    }
+
+
+def _shader(shader: ShaderRef | None) -> dict[str, Any] | None:
+    if shader is None:
+        return None
+    args = [
+        _number_data(a) if isinstance(a, float) else [*map(_number_data, a)] for a in shader.args
+    ]
+    return {"profile": shader.profile, "entry": shader.entry, "args": args}
+
+
+def _state(s: RenderState) -> dict[str, Any]:
+    return {
+        "name": s.name,
+        "index": s.index,
+        "type": s.type.name if s.type else None,
+        "value": _value_data(s.value, s.type),
+        "text": s.text,
+    }
+
+
+def _annotations(annotations: Mapping[str, Annotation]) -> list[dict[str, Any]]:
+    return [
+        {"name": a.name, "type": str(a.type), "value": _plain(a.value)}
+        for a in annotations.values()
+    ]
+
+
+def _number_data(v: Any) -> Any:
+    # JSON has no inf or nan; they are written as the strings Python reads back with float().
+    if isinstance(v, float) and not math.isfinite(v):
+        return str(v)
+    return v
+
+
+def _plain(value: Any) -> Any:
+    if isinstance(value, tuple | list):
+        return [_plain(v) for v in value]
+    return _number_data(value)
+
+
+def _default_data(value: DefaultValue, t: Type) -> Any:
+    """A default as plain data in its declared kinds (bools and ints, not float64)."""
+    if isinstance(value, dict) and isinstance(t, Struct):
+        return {f.name: _default_data(value[f.name], f.type) for f in t.fields}
+    if isinstance(value, tuple) and isinstance(t, Array):
+        return [_default_data(v, t.element) for v in value]
+    if isinstance(value, np.ndarray):
+        kind = kind_of(t)
+        if kind is Kind.BOOL:
+            return (value != 0).tolist()
+        if kind in (Kind.INT, Kind.UINT):
+            return value.astype(np.int64).tolist()
+        return _plain(value.tolist())
+    return value
+
+
+def _value_data(value: StateValue, t: ValueType | None = None) -> Any:
+    if isinstance(value, Reference):
+        return {"ref": value.name, "kind": value.kind}
+    if isinstance(value, frozenset):
+        return _ordered_flags(value, t)
+    return _plain(value)
+
+
+def _ordered_flags(flags: frozenset[str], t: ValueType | None) -> list[str]:
+    order = [n.lower() for n, _ in t.bits()] if t else []
+    return sorted(flags, key=lambda f: (order.index(f) if f in order else len(order), f))
+
+
+# ---- text ----------------------------------------------------------------------------------
+
+
+def render_text(model: EffectModel, uses: Uses | None = None, source: str = "") -> str:
+    """The model for people: parameters, textures, samplers, techniques, passes, states."""
+    lines = [f"effect {model.name}" + (f" ({source})" if source else "")]
+    values = [p for p in model.parameters.values() if not (p.is_texture or p.is_sampler)]
+    _section(lines, "parameters", [_parameter_lines(p) for p in values])
+    _section(lines, "static globals", [_parameter_lines(p) for p in model.statics.values()])
+    _section(lines, "textures", [_texture_lines(model, p) for p in model.textures.values()])
+    _section(lines, "samplers", [_sampler_lines(model, s) for s in model.samplers.values()])
+    lines.append(f"techniques ({len(model.techniques)})")
+    for t in model.techniques:
+        lines.append(f"  technique {t.name}")
+        lines += _annotation_lines(t.annotations, "    ")
+        for p in t.passes:
+            lines += _pass_lines(p, (uses or {}).get((t.name, p.name)))
+    return "\n".join(lines) + "\n"
+
+
+def _section(lines: list[str], title: str, entries: list[list[str]]) -> None:
+    if not entries and title == "static globals":
+        return
+    lines.append(f"{title} ({len(entries)})")
+    for entry in entries:
+        lines += entry
+
+
+def _parameter_lines(p: Parameter) -> list[str]:
+    head = f"  {p.type} {p.name}"
+    if p.semantic:
+        head += f" : {p.semantic}"
+    if p.default is not None:
+        head += f" = {_plain_text(_default_data(p.default, p.type))}"
+    extras = [s for s in p.storage if s != "uniform"] + list(p.modifiers)
+    if p.register:
+        extras.append(p.register)
+    if extras:
+        head += f"  [{', '.join(extras)}]"
+    return [head, *_annotation_lines(p.annotations, "    ")]
+
+
+def _texture_lines(model: EffectModel, p: Parameter) -> list[str]:
+    readers = [s.name for s in model.samplers.values() if s.texture == p.name]
+    head = f"  {p.type} {p.name}" + (f" : {p.semantic}" if p.semantic else "")
+    if readers:
+        head += f"  (read by {', '.join(readers)})"
+    return [head, *_annotation_lines(p.annotations, "    ")]
+
+
+def _sampler_lines(model: EffectModel, s: SamplerState) -> list[str]:
+    declared = model.parameters.get(s.name) or model.statics.get(s.name)
+    head = f"  {declared.type if declared else 'sampler'} {s.name}"
+    head += f" -> texture {s.texture}" if s.texture else " (no texture named)"
+    if s.reduction:
+        head += f"  ({s.reduction} filter)"
+    lines = [head, *_annotation_lines(declared.annotations if declared else {}, "    ")]
+    lines += [_state_line(f, "    ") for f in s.fields if f.name != "Texture"]
+    derived = [n for n in ("MinFilter", "MagFilter", "MipFilter") if "Filter" in s.states]
+    if derived:
+        filters = ", ".join(f"{n} = {state_text(s.states[n], TEXFILTER)}" for n in derived)
+        lines.append(f"    (Filter sets {filters})")
+    return lines
+
+
+def _pass_lines(p: Pass, use: PassUse | None) -> list[str]:
+    lines = [f"    pass {p.name}", *_annotation_lines(p.annotations, "      ")]
+    for label, shader in (("vertex shader", p.vertex), ("pixel shader", p.pixel)):
+        lines.append(f"      {label}: {_shader_text(shader)}")
+    lines.append(f"      render states ({len(p.states)})")
+    lines += [_state_line(s, "        ") for s in p.states]
+    if use is not None:
+        lines.append(f"      uses parameters: {', '.join(use.parameters) or '(none)'}")
+        samplers = [f"{s} (texture {t})" if t else s for s, t in use.samplers]
+        lines.append(f"      uses samplers: {', '.join(samplers) or '(none)'}")
+    return lines
+
+
+def _shader_text(shader: ShaderRef | None) -> str:
+    if shader is None:
+        return "NULL"
+    args = ", ".join(_plain_text(list(a) if isinstance(a, tuple) else a) for a in shader.args)
+    return f"{shader.profile} {shader.entry}({args})"
+
+
+def _annotation_lines(annotations: Mapping[str, Annotation], pad: str) -> list[str]:
+    return [f"{pad}<{a.type} {a.name} = {_annotation_text(a.value)}>" for a in annotations.values()]
+
+
+def _annotation_text(value: Any) -> str:
+    if isinstance(value, str):
+        return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, tuple):
+        return "{" + ", ".join(_annotation_text(v) for v in value) + "}"
+    return _number_text(value)
+
+
+def _state_line(s: RenderState, pad: str) -> str:
+    index = f"[{s.index}]" if s.index is not None else ""
+    shown = state_text(s.value, s.type)
+    line = f"{pad}{s.name}{index} = {shown}"
+    kind = s.type.name if s.type else "unknown state"
+    if s.text.replace(" ", "").lower() != shown.replace(" ", "").lower():
+        return f"{line}  ({kind}; written {s.text})"
+    return f"{line}  ({kind})"
+
+
+def state_text(value: StateValue, t: ValueType | None = None) -> str:
+    """A typed state value in D3D spelling: `InvSrcAlpha`, `Red | Green`, `<ColorMap>`."""
+    if value is None:
+        return "NULL"
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, Reference):
+        return f"<{value.name}>"
+    if isinstance(value, frozenset):
+        names = [_spelling(f, t) for f in _ordered_flags(value, t)]
+        return " | ".join(names) if names else "0"
+    if isinstance(value, str):
+        return _spelling(value, t) if t and t.kind is ValueKind.ENUM else value
+    if isinstance(value, Color):
+        return "float4(" + ", ".join(_number_text(c) for c in value) + ")"
+    if isinstance(value, tuple):
+        return "{" + ", ".join(_number_text(v) for v in value) + "}"
+    return _number_text(value)
+
+
+def _spelling(name: str, t: ValueType | None) -> str:
+    entry = t.lookup(name) if t else None
+    return entry[0] if entry else name
+
+
+def _number_text(v: float) -> str:
+    if isinstance(v, float) and v.is_integer() and abs(v) < 1e16:
+        return str(int(v))
+    return repr(v) if isinstance(v, float) else str(v)
+
+
+def _plain_text(value: Any) -> str:
+    """Plain data (from `_default_data`) as HLSL-like text: `{1, 0.5}`, `{Dir: {0, 1, 0}}`."""
+    if isinstance(value, str | bool):
+        return _annotation_text(value)
+    if isinstance(value, dict):
+        return "{" + ", ".join(f"{k}: {_plain_text(v)}" for k, v in value.items()) + "}"
+    if isinstance(value, list):
+        return "{" + ", ".join(_plain_text(v) for v in value) + "}"
+    return _number_text(value)

@@ -1,0 +1,266 @@
+"""Typing the right-hand side of a state assignment against its `effect.states` value type.
+
+`state_value(t, expr, refs)` gives the typed `StateValue` or raises `BadValue` with the
+diagnostic code to use; the builder adds the state's name and the allowed values to the
+message. Names are matched as D3D matches them: case-insensitively (`cullmode = none`), and
+enums also by their D3D number (`CullMode = 1`). A bare name that is not a value of the type
+but names a numeric parameter binds the state to that parameter (D3D9's state expressions,
+`AlphaRef = <Threshold>;`). `value_text` renders the right-hand side back as source text.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from typing import Any
+
+import numpy as np
+
+from fxcompat import ast
+from fxcompat.diagnostics import Code
+from fxcompat.effect.constants import NotConstant, constant_array
+from fxcompat.effect.model import Color, Reference, StateValue
+from fxcompat.effect.states import ValueKind, ValueType
+
+# What each global name declares: 'texture', 'sampler' or 'value' (any other parameter).
+Refs = Mapping[str, str]
+
+
+class BadValue(Exception):
+    """A state value that does not fit its type; `code` is the diagnostic code to report."""
+
+    def __init__(self, message: str = "", code: Code = Code.TYPE_MISMATCH):
+        super().__init__(message)
+        self.code = code
+
+
+def state_value(t: ValueType, expr: Any, refs: Refs) -> StateValue:
+    """The typed value of `expr` for a state of type `t`; raises BadValue if it does not fit."""
+    if t.kind in (ValueKind.TEXTURE, ValueKind.SAMPLER):
+        return _binding(t.kind.value, expr, refs)
+    try:
+        return _TYPERS[t.kind](t, expr)
+    except (BadValue, NotConstant) as exc:
+        bound = _parameter(expr, refs)
+        if bound is not None:
+            return bound
+        if isinstance(exc, BadValue):
+            raise
+        raise BadValue(str(exc)) from None
+
+
+def _parameter(expr: Any, refs: Refs) -> Reference | None:
+    name = _referenced_name(expr)
+    if name is not None and refs.get(name) == "value":
+        return Reference(name, "parameter")
+    return None
+
+
+def _referenced_name(expr: Any) -> str | None:
+    if isinstance(expr, ast.TextureRef):
+        return expr.name
+    if isinstance(expr, ast.Name):
+        return expr.ident
+    return None
+
+
+def _binding(kind: str, expr: Any, refs: Refs) -> Reference | None:
+    """`<T>` / `(T)` naming a texture or sampler, or NULL."""
+    if isinstance(expr, ast.NullValue):
+        return None
+    name = _referenced_name(expr)
+    if name is None:
+        raise BadValue()
+    if name not in refs:
+        raise BadValue("undeclared identifier", Code.UNDECLARED)
+    if refs[name] != kind:
+        raise BadValue(f"not a {kind}")
+    return Reference(name, kind)
+
+
+def _bool(t: ValueType, expr: Any) -> bool:
+    if isinstance(expr, ast.Literal) and expr.value in (0, 1):
+        return bool(expr.value)
+    if isinstance(expr, ast.Name) and expr.ident.lower() in ("true", "false"):
+        return expr.ident.lower() == "true"
+    raise BadValue()
+
+
+def _number(expr: Any) -> float:
+    values = constant_array(expr)
+    if values.size != 1:
+        raise BadValue(f"expected one number, not {values.size}")
+    return float(values[0])
+
+
+def _integer(t: ValueType, expr: Any) -> int:
+    """A DWORD: a constant, or named values of the type OR'd together (`Texture | Complement`)."""
+    if isinstance(expr, ast.BinaryOp) and expr.op == "|":
+        return _integer(t, expr.left) | _integer(t, expr.right)
+    if isinstance(expr, ast.Name) and t.names:
+        entry = t.lookup(expr.ident)
+        if entry is None or entry[1] is None:
+            raise BadValue("undeclared identifier", Code.UNDECLARED)
+        return entry[1]
+    value = _number(expr)
+    if not value.is_integer():
+        raise BadValue("not an integer")
+    return int(value)
+
+
+def _float(t: ValueType, expr: Any) -> float:
+    return _number(expr)
+
+
+def _enum(t: ValueType, expr: Any) -> str:
+    if isinstance(expr, ast.Name):
+        entry = t.lookup(expr.ident)
+        if entry is None:
+            raise BadValue("undeclared identifier", Code.UNDECLARED)
+        return entry[0].lower()
+    if isinstance(expr, ast.Literal) and expr.kind == "bool":
+        raise BadValue()
+    number = _number(expr)
+    name = t.by_number(int(number)) if number.is_integer() else None
+    if name is None:
+        raise BadValue(f"not a {t.name} number")
+    return name.lower()
+
+
+def _mask(t: ValueType, expr: Any) -> int:
+    if isinstance(expr, ast.BinaryOp) and expr.op == "|":
+        return _mask(t, expr.left) | _mask(t, expr.right)
+    if isinstance(expr, ast.Name):
+        word = expr.ident.lower()
+        if word in ("true", "false"):  # MonoGame's ColorWriteEnable = true / false
+            return _all_bits(t) if word == "true" else 0
+        entry = t.lookup(expr.ident)
+        if entry is None or entry[1] is None:
+            raise BadValue("undeclared identifier", Code.UNDECLARED)
+        return entry[1]
+    if isinstance(expr, ast.Literal) and expr.kind == "bool":
+        return _all_bits(t) if expr.value else 0
+    return _integer(ValueType(ValueKind.INT, t.name), expr)
+
+
+def _all_bits(t: ValueType) -> int:
+    mask = 0
+    for _, bit in t.bits():
+        mask |= bit  # aliases (U and Coord0) share a bit, so OR rather than add
+    return mask
+
+
+def _flags(t: ValueType, expr: Any) -> frozenset[str]:
+    mask = _mask(t, expr)
+    bits = t.bits()
+    known = _all_bits(t)
+    if mask & ~known:
+        raise BadValue(f"bits 0x{mask & ~known:X} are not {t.name} flags")
+    # Aliases (U and Coord0 are one bit) name the bit once, by its first spelling.
+    names: dict[int, str] = {}
+    for name, bit in bits:
+        if mask & bit:
+            names.setdefault(bit, name.lower())
+    return frozenset(names.values())
+
+
+def _color(t: ValueType, expr: Any) -> Color:
+    if isinstance(expr, ast.Literal) and expr.kind == "int":
+        return Color.from_argb(int(expr.value) & 0xFFFFFFFF)
+    values = constant_array(expr)
+    if values.size == 3:
+        values = np.append(values, 1.0)
+    if values.size != 4:
+        raise BadValue(f"a colour needs 3 or 4 components, not {values.size}")
+    r, g, b, a = (float(v) for v in values)
+    return Color(r, g, b, a)
+
+
+def _floats(t: ValueType, expr: Any) -> tuple[float, ...]:
+    values = constant_array(expr)
+    wanted = {ValueKind.VECTOR: t.size, ValueKind.MATRIX: 16}.get(t.kind, values.size)
+    if values.size == 1 and wanted > 1:
+        values = np.full(wanted, values[0])
+    if values.size != wanted or wanted == 0:
+        raise BadValue(f"expected {wanted} components, not {values.size}")
+    return tuple(float(v) for v in values)
+
+
+def _shader(t: ValueType, expr: Any) -> StateValue:
+    raise BadValue("shaders are read by the builder")
+
+
+_TYPERS: dict[ValueKind, Callable[[ValueType, Any], StateValue]] = {
+    ValueKind.BOOL: _bool,
+    ValueKind.INT: _integer,
+    ValueKind.FLOAT: _float,
+    ValueKind.ENUM: _enum,
+    ValueKind.FLAGS: _flags,
+    ValueKind.COLOR: _color,
+    ValueKind.VECTOR: _floats,
+    ValueKind.MATRIX: _floats,
+    ValueKind.CONSTANT: _floats,
+    ValueKind.SHADER: _shader,
+}
+
+
+def loose_value(expr: Any, refs: Refs) -> StateValue:
+    """A best-effort value for a state fxcompat does not know (kept, with a warning)."""
+    if isinstance(expr, ast.Literal):
+        return expr.value
+    if isinstance(expr, ast.NullValue):
+        return None
+    name = _referenced_name(expr)
+    if name is not None:
+        if name in refs:
+            kind = refs[name]
+            return Reference(name, "parameter" if kind == "value" else kind)
+        return name.lower()
+    try:
+        values = constant_array(expr).tolist()
+    except NotConstant:
+        return value_text(expr)
+    return values[0] if len(values) == 1 else tuple(values)
+
+
+# ---- source text ---------------------------------------------------------------------------
+
+
+def value_text(expr: Any) -> str:
+    """A state value as source text: `Red | Green`, `<ColorMap>`, `float4(1, 0, 0, 1)`."""
+    render = _TEXT.get(type(expr))
+    return render(expr) if render is not None else type(expr).__name__
+
+
+def _binary_text(expr: ast.BinaryOp) -> str:
+    def side(e: Any) -> str:
+        text = value_text(e)
+        nested = isinstance(e, ast.BinaryOp | ast.Conditional) and getattr(e, "op", "") != expr.op
+        return f"({text})" if nested else text
+
+    return f"{side(expr.left)} {expr.op} {side(expr.right)}"
+
+
+def _args(items: tuple[Any, ...]) -> str:
+    return ", ".join(value_text(i) for i in items)
+
+
+_TEXT: dict[type, Callable[[Any], str]] = {
+    ast.Name: lambda e: e.ident,
+    ast.Literal: lambda e: e.text,
+    ast.StringLiteral: lambda e: '"' + e.value.replace("\\", "\\\\").replace('"', '\\"') + '"',
+    ast.TextureRef: lambda e: f"<{e.name}>",
+    ast.NullValue: lambda e: "NULL",
+    ast.UnaryOp: lambda e: f"{e.op}{value_text(e.operand)}",
+    ast.BinaryOp: _binary_text,
+    ast.Conditional: lambda e: (
+        f"{value_text(e.cond)} ? {value_text(e.then)} : {value_text(e.otherwise)}"
+    ),
+    ast.Constructor: lambda e: f"{e.type.name}({_args(e.args)})",
+    ast.InitList: lambda e: "{" + _args(e.items) + "}",
+    ast.Cast: lambda e: f"({e.type.name}){value_text(e.operand)}",
+    ast.Call: lambda e: f"{e.callee}({_args(e.args)})",
+    ast.Member: lambda e: f"{value_text(e.obj)}.{e.name}",
+    ast.Index: lambda e: f"{value_text(e.obj)}[{value_text(e.index)}]",
+    ast.Convert: lambda e: value_text(e.operand),
+    ast.CompileShader: lambda e: f"compile {e.profile} {e.entry}({_args(e.args)})",
+}

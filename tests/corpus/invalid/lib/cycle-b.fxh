@@ -1,0 +1,2 @@
+#include "cycle-a.fxh"
+float CycleB = 2.0;

@@ -1,0 +1,22 @@
+// 'ZEnabled' is not a render state (the state is ZEnable): a warning naming it, not an error.
+float4x4 WorldViewProjection;
+
+float4 StateVS(float4 position : POSITION0) : POSITION0
+{
+    return mul(position, WorldViewProjection);
+}
+
+float4 StatePS() : COLOR0
+{
+    return float4(1.0, 1.0, 1.0, 1.0);
+}
+
+technique UnknownState
+{
+    pass P0
+    {
+        ZEnabled = true;
+        VertexShader = compile vs_2_0 StateVS();
+        PixelShader = compile ps_2_0 StatePS();
+    }
+}

@@ -1,0 +1,54 @@
+#version 330 core
+
+struct PSInputTx
+{
+    vec4 Diffuse;
+    vec3 Specular;
+    float FogFactor;
+    vec2 TexCoord;
+};
+
+uniform sampler2D TextureSampler;
+uniform vec3 FogColor;
+
+in vec4 v_COLOR0;
+in vec3 v_COLOR1;
+in float v_TEXCOORD3;
+in vec2 v_TEXCOORD0;
+layout(location = 0) out vec4 o_COLOR0;
+
+#line 19 3
+void AddSpecular(inout vec4 color, vec3 specular)
+{
+#line 21 3
+    color.rgb += specular * vec3(color.a);
+}
+#line 14 3
+void ApplyFog(inout vec4 color, float fogFactor)
+{
+#line 16 3
+    color.rgb = mix(color.rgb, FogColor * vec3(color.a), vec3(fogFactor));
+}
+#line 68 0
+vec4 BasicTxPS(PSInputTx pin)
+{
+#line 70 0
+    vec4 color = texture(TextureSampler, pin.TexCoord) * pin.Diffuse;
+#line 71 0
+    AddSpecular(color, pin.Specular);
+#line 72 0
+    ApplyFog(color, pin.FogFactor);
+#line 73 0
+    return color;
+}
+
+void main()
+{
+    PSInputTx fx_arg0;
+    fx_arg0.Diffuse = v_COLOR0;
+    fx_arg0.Specular = v_COLOR1;
+    fx_arg0.FogFactor = v_TEXCOORD3;
+    fx_arg0.TexCoord = v_TEXCOORD0;
+    vec4 fx_result = BasicTxPS(fx_arg0);
+    o_COLOR0 = fx_result;
+}

@@ -1,0 +1,119 @@
+#version 330 core
+
+struct PSInputPixel
+{
+    vec3 PositionWS;
+    vec3 NormalWS;
+    float FogFactor;
+    vec4 Diffuse;
+};
+struct ColorPair
+{
+    vec3 Diffuse;
+    vec3 Specular;
+};
+
+uniform vec4 DiffuseColor;
+uniform vec3 EmissiveColor;
+uniform vec3 SpecularColor;
+uniform float SpecularPower;
+uniform vec3 AmbientLightColor;
+uniform vec3 LightDirections[3];
+uniform vec3 LightDiffuseColors[3];
+uniform vec3 LightSpecularColors[3];
+uniform vec3 EyePosition;
+uniform vec3 FogColor;
+
+in vec3 v_TEXCOORD1;
+in vec3 v_TEXCOORD2;
+in float v_TEXCOORD3;
+in vec4 v_COLOR0;
+layout(location = 0) out vec4 o_COLOR0;
+
+#line 14 5
+ColorPair ComputeLights(vec3 toEye, vec3 worldNormal, int numLights)
+{
+#line 16 5
+    ColorPair result;
+#line 17 5
+    result.Diffuse = AmbientLightColor;
+#line 18 5
+    result.Specular = vec3(0);
+#line 20 5
+    for (int i = 0; i < numLights; i++)
+    {
+#line 23 5
+        vec3 toLight = -LightDirections[i];
+#line 24 5
+        vec3 halfVector = normalize(toLight + toEye);
+#line 25 5
+        float ndotl = dot(worldNormal, toLight);
+#line 26 5
+        float ndoth = dot(worldNormal, halfVector);
+#line 27 5
+        float facing = step(0.0, ndotl);
+#line 28 5
+        result.Diffuse += LightDiffuseColors[i] * vec3(max(ndotl, 0.0));
+#line 29 5
+        result.Specular += LightSpecularColors[i] * vec3(pow(max(ndoth, 0.0001), SpecularPower)) * vec3(facing);
+    }
+#line 32 5
+    result.Diffuse = result.Diffuse * DiffuseColor.rgb + EmissiveColor;
+#line 33 5
+    result.Specular *= SpecularColor;
+#line 34 5
+    return result;
+}
+#line 19 3
+void AddSpecular(inout vec4 color, vec3 specular)
+{
+#line 21 3
+    color.rgb += specular * vec3(color.a);
+}
+#line 14 3
+void ApplyFog(inout vec4 color, float fogFactor)
+{
+#line 16 3
+    color.rgb = mix(color.rgb, FogColor * vec3(color.a), vec3(fogFactor));
+}
+#line 26 0
+vec4 Shade(vec4 color, vec3 positionWS, vec3 normalWS, float fogFactor, bool fog)
+{
+#line 28 0
+    vec3 toEye = normalize(EyePosition - positionWS);
+#line 29 0
+    ColorPair lights = ComputeLights(toEye, normalize(normalWS), 3);
+#line 30 0
+    color.rgb *= lights.Diffuse;
+#line 31 0
+    AddSpecular(color, lights.Specular);
+#line 32 0
+    if (fog)
+    {
+#line 33 0
+        ApplyFog(color, fogFactor);
+    }
+#line 34 0
+    return color;
+}
+#line 37 0
+vec4 PixelLitPS(PSInputPixel pin, bool fog)
+{
+#line 39 0
+    vec4 color = vec4(1.0, 1.0, 1.0, pin.Diffuse.a);
+#line 40 0
+    return Shade(color, pin.PositionWS, pin.NormalWS, pin.FogFactor, fog);
+}
+
+void main()
+{
+    PSInputPixel fx_arg0;
+    bool fx_arg1;
+    fx_arg1 = false;
+    fx_arg0.PositionWS = v_TEXCOORD1;
+    fx_arg0.NormalWS = v_TEXCOORD2;
+    fx_arg0.FogFactor = v_TEXCOORD3;
+    fx_arg0.Diffuse = v_COLOR0;
+    vec4 fx_result = PixelLitPS(fx_arg0, fx_arg1);
+    o_COLOR0 = fx_result;
+}

@@ -1,0 +1,52 @@
+#version 330 core
+
+struct PSInputTx
+{
+    vec4 Diffuse;
+    vec3 Specular;
+    float FogFactor;
+    vec2 TexCoord;
+};
+
+uniform sampler2D TextureSampler;
+uniform vec3 FogColor;
+
+in vec4 v_COLOR0;
+in vec3 v_COLOR1;
+in float v_TEXCOORD3;
+in vec2 v_TEXCOORD0;
+layout(location = 0) out vec4 o_COLOR0;
+
+#line 14 3
+void ApplyFog(inout vec4 color, float fogFactor)
+{
+#line 16 3
+    color.rgb = mix(color.rgb, FogColor * vec3(color.a), vec3(fogFactor));
+}
+#line 40 0
+vec4 UnlitTxPS(PSInputTx pin, bool fog)
+{
+#line 42 0
+    vec4 color = texture(TextureSampler, pin.TexCoord) * pin.Diffuse;
+#line 43 0
+    if (fog)
+    {
+#line 44 0
+        ApplyFog(color, pin.FogFactor);
+    }
+#line 45 0
+    return color;
+}
+
+void main()
+{
+    PSInputTx fx_arg0;
+    bool fx_arg1;
+    fx_arg1 = true;
+    fx_arg0.Diffuse = v_COLOR0;
+    fx_arg0.Specular = v_COLOR1;
+    fx_arg0.FogFactor = v_TEXCOORD3;
+    fx_arg0.TexCoord = v_TEXCOORD0;
+    vec4 fx_result = UnlitTxPS(fx_arg0, fx_arg1);
+    o_COLOR0 = fx_result;
+}

@@ -1,0 +1,39 @@
+#version 330 core
+
+float fx_saturate(float x) { return x > 0.0 ? min(x, 1.0) : 0.0; }
+vec2 fx_saturate(vec2 x) { return mix(vec2(0.0), min(x, vec2(1.0)), greaterThan(x, vec2(0.0))); }
+vec3 fx_saturate(vec3 x) { return mix(vec3(0.0), min(x, vec3(1.0)), greaterThan(x, vec3(0.0))); }
+vec4 fx_saturate(vec4 x) { return mix(vec4(0.0), min(x, vec4(1.0)), greaterThan(x, vec4(0.0))); }
+
+uniform float Brightness;
+uniform float Time;
+float Phase = 0.25;
+uniform float Contrast;
+vec3 LumaWeights = vec3(0.299, 0.587, 0.114);
+uniform float Gamma;
+
+in vec2 v_TEXCOORD0;
+layout(location = 0) out vec4 o_COLOR0;
+
+#line 15 0
+vec4 StoragePS(vec2 texCoord)
+{
+#line 17 0
+    float wave = 0.5 + 0.5 * sin(Time + Phase);
+#line 18 0
+    vec3 color = vec3(texCoord, wave) * vec3(Brightness);
+#line 19 0
+    float luma = dot(color, LumaWeights);
+#line 20 0
+    color = mix(vec3(luma), color, vec3(Contrast));
+#line 21 0
+    return vec4(pow(fx_saturate(color), vec3(1.0 / Gamma)), 1.0);
+}
+
+void main()
+{
+    vec2 fx_arg0;
+    fx_arg0 = v_TEXCOORD0;
+    vec4 fx_result = StoragePS(fx_arg0);
+    o_COLOR0 = fx_result;
+}

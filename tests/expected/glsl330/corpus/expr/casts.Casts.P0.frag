@@ -1,0 +1,32 @@
+#version 330 core
+
+in vec3 v_TEXCOORD0;
+in vec2 v_TEXCOORD1;
+layout(location = 0) out vec4 o_COLOR0;
+
+#line 22 0
+vec4 CastPS(vec3 normal, vec2 texCoord)
+{
+#line 24 0
+    int cell = int(texCoord.x * 8.0);
+#line 25 0
+    float shade = float(cell) / 8.0;
+#line 26 0
+    bool odd = bool(cell % 2);
+#line 27 0
+    vec3 n = normalize(normal);
+#line 28 0
+    vec4 color = vec4(n * vec3(0.5) + vec3(0.5), 1.0);
+#line 29 0
+    return color * vec4(odd ? shade : 1.0 - shade);
+}
+
+void main()
+{
+    vec3 fx_arg0;
+    vec2 fx_arg1;
+    fx_arg0 = v_TEXCOORD0;
+    fx_arg1 = v_TEXCOORD1;
+    vec4 fx_result = CastPS(fx_arg0, fx_arg1);
+    o_COLOR0 = fx_result;
+}

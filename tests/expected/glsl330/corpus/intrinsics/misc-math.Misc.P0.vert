@@ -1,0 +1,34 @@
+#version 330 core
+
+uniform mat4 WorldViewProjection;
+uniform vec4 PackedColor;
+
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 1) in vec2 a_TEXCOORD0;
+out vec2 v_TEXCOORD0;
+out vec4 v_COLOR0;
+
+#line 6 0
+vec4 MiscVS(vec4 position, inout vec2 texCoord, out vec4 outColor)
+{
+#line 9 0
+    ivec4 bytes = ivec4(PackedColor.zyxw * 255.001953);
+#line 10 0
+    outColor = vec4(bytes) / vec4(255.0);
+#line 11 0
+    return WorldViewProjection * position;
+}
+
+void main()
+{
+    vec4 fx_arg0;
+    vec2 fx_arg1;
+    vec4 fx_arg2;
+    fx_arg0 = a_POSITION0;
+    fx_arg1 = a_TEXCOORD0;
+    vec4 fx_result = MiscVS(fx_arg0, fx_arg1, fx_arg2);
+    vec4 fx_position = fx_result;
+    gl_Position = vec4(fx_position.x, -fx_position.y, 2.0 * fx_position.z - fx_position.w, fx_position.w);
+    v_TEXCOORD0 = fx_arg1;
+    v_COLOR0 = fx_arg2;
+}

@@ -1,0 +1,44 @@
+#version 330 core
+
+float fx_saturate(float x) { return x > 0.0 ? min(x, 1.0) : 0.0; }
+vec2 fx_saturate(vec2 x) { return mix(vec2(0.0), min(x, vec2(1.0)), greaterThan(x, vec2(0.0))); }
+vec3 fx_saturate(vec3 x) { return mix(vec3(0.0), min(x, vec3(1.0)), greaterThan(x, vec3(0.0))); }
+vec4 fx_saturate(vec4 x) { return mix(vec4(0.0), min(x, vec4(1.0)), greaterThan(x, vec4(0.0))); }
+
+uniform float FresnelPower;
+uniform samplerCube EnvironmentSampler;
+
+in vec3 v_TEXCOORD0;
+in vec3 v_TEXCOORD1;
+layout(location = 0) out vec4 o_COLOR0;
+
+#line 35 0
+vec4 EnvPS(vec3 normal, vec3 toEye)
+{
+#line 37 0
+    vec3 n = normalize(normal);
+#line 38 0
+    vec3 v = normalize(toEye);
+#line 39 0
+    vec3 r = reflect(-v, n);
+#line 40 0
+    float fresnel = pow(1.0 - fx_saturate(dot(n, v)), FresnelPower);
+#line 41 0
+    vec4 env = texture(EnvironmentSampler, r);
+#line 42 0
+    vec4 blurred = textureLod(EnvironmentSampler, vec4(r, 4.0).xyz, vec4(r, 4.0).w);
+#line 43 0
+    vec4 biased = texture(EnvironmentSampler, vec4(r, 1.0).xyz, vec4(r, 1.0).w);
+#line 44 0
+    return mix(blurred, env, vec4(fresnel)) * vec4(0.75) + biased * vec4(0.25);
+}
+
+void main()
+{
+    vec3 fx_arg0;
+    vec3 fx_arg1;
+    fx_arg0 = v_TEXCOORD0;
+    fx_arg1 = v_TEXCOORD1;
+    vec4 fx_result = EnvPS(fx_arg0, fx_arg1);
+    o_COLOR0 = fx_result;
+}

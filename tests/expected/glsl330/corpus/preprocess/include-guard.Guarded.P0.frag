@@ -1,0 +1,19 @@
+#version 330 core
+
+in vec2 v_TEXCOORD0;
+layout(location = 0) out vec4 o_COLOR0;
+
+#line 5 0
+vec4 GuardPS(vec2 texCoord)
+{
+#line 7 0
+    return vec4(1.0, texCoord, 1.0);
+}
+
+void main()
+{
+    vec2 fx_arg0;
+    fx_arg0 = v_TEXCOORD0;
+    vec4 fx_result = GuardPS(fx_arg0);
+    o_COLOR0 = fx_result;
+}

@@ -1,0 +1,35 @@
+#version 330 core
+
+float fx_saturate(float x) { return x > 0.0 ? min(x, 1.0) : 0.0; }
+vec2 fx_saturate(vec2 x) { return mix(vec2(0.0), min(x, vec2(1.0)), greaterThan(x, vec2(0.0))); }
+vec3 fx_saturate(vec3 x) { return mix(vec3(0.0), min(x, vec3(1.0)), greaterThan(x, vec3(0.0))); }
+vec4 fx_saturate(vec4 x) { return mix(vec4(0.0), min(x, vec4(1.0)), greaterThan(x, vec4(0.0))); }
+
+uniform vec4 FogColor;
+uniform float FogStart;
+uniform float FogEnd;
+
+in vec2 v_TEXCOORD0;
+layout(location = 0) out vec4 o_COLOR0;
+
+#line 15 0
+vec4 FoggedPS(vec2 texCoord)
+{
+#line 17 0
+    vec4 color = vec4(texCoord, 1.0, 1.0);
+    {
+#line 18 0
+        float fogAmount = fx_saturate((texCoord.y - FogStart) / (FogEnd - FogStart));
+        color.rgb = mix(color.rgb, FogColor.rgb, vec3(fogAmount));
+    }
+#line 19 0
+    return color;
+}
+
+void main()
+{
+    vec2 fx_arg0;
+    fx_arg0 = v_TEXCOORD0;
+    vec4 fx_result = FoggedPS(fx_arg0);
+    o_COLOR0 = fx_result;
+}

@@ -1,0 +1,15 @@
+#version 330 core
+
+layout(location = 0) out vec4 o_COLOR0;
+
+#line 15 0
+vec4 GreenPS()
+{
+    return vec4(0.0, 1.0, 0.0, 1.0);
+}
+
+void main()
+{
+    vec4 fx_result = GreenPS();
+    o_COLOR0 = fx_result;
+}

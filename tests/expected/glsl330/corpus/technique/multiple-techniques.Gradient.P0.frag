@@ -1,0 +1,20 @@
+#version 330 core
+
+uniform vec4 Color;
+
+in vec2 v_TEXCOORD0;
+layout(location = 0) out vec4 o_COLOR0;
+
+#line 11 0
+vec4 GradientPS(vec2 texCoord)
+{
+    return Color * vec4(texCoord.y);
+}
+
+void main()
+{
+    vec2 fx_arg0;
+    fx_arg0 = v_TEXCOORD0;
+    vec4 fx_result = GradientPS(fx_arg0);
+    o_COLOR0 = fx_result;
+}

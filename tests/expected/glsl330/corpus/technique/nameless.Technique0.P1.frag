@@ -1,0 +1,15 @@
+#version 330 core
+
+layout(location = 0) out vec4 o_COLOR0;
+
+#line 9 0
+vec4 NamelessPS()
+{
+    return vec4(0.5, 0.5, 0.5, 1.0);
+}
+
+void main()
+{
+    vec4 fx_result = NamelessPS();
+    o_COLOR0 = fx_result;
+}

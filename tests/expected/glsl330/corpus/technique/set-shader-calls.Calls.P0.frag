@@ -1,0 +1,16 @@
+#version 330 core
+
+layout(location = 0) out vec4 o_COLOR0;
+
+#line 9 0
+vec4 CallPS()
+{
+#line 11 0
+    return vec4(1.0, 0.5, 0.0, 1.0);
+}
+
+void main()
+{
+    vec4 fx_result = CallPS();
+    o_COLOR0 = fx_result;
+}

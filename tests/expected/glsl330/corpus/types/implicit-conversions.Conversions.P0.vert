@@ -1,0 +1,32 @@
+#version 330 core
+
+uniform mat4 WorldViewProjection;
+uniform mat4 World;
+
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 1) in vec3 a_NORMAL0;
+out vec3 v_TEXCOORD0;
+
+#line 7 0
+vec4 ConvertVS(vec4 position, vec3 normal, out vec3 outNormal)
+{
+#line 10 0
+    mat3 rotation = mat3(World);
+#line 11 0
+    outNormal = rotation * normal;
+#line 12 0
+    return WorldViewProjection * position;
+}
+
+void main()
+{
+    vec4 fx_arg0;
+    vec3 fx_arg1;
+    vec3 fx_arg2;
+    fx_arg0 = a_POSITION0;
+    fx_arg1 = a_NORMAL0;
+    vec4 fx_result = ConvertVS(fx_arg0, fx_arg1, fx_arg2);
+    vec4 fx_position = fx_result;
+    gl_Position = vec4(fx_position.x, -fx_position.y, 2.0 * fx_position.z - fx_position.w, fx_position.w);
+    v_TEXCOORD0 = fx_arg2;
+}

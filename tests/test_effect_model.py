@@ -1,0 +1,608 @@
+"""The effect model: typed render and sampler states, parameter defaults, storage, annotations.
+
+Each case is a small effect written inline; `model()` runs preprocess, parse, check and
+`effect.build` and returns the model with the builder's diagnostics.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from fxcompat.compiler import compile_effect
+from fxcompat.diagnostics import Code, DiagnosticSink, FxError, Severity
+from fxcompat.effect import Color, EffectModel, Reference, build
+from fxcompat.effect.states import RENDER_STATES, filter_parts, normalize, render_state
+from fxcompat.parse import parse
+from fxcompat.preprocess import preprocess
+from fxcompat.runtime.states import resolve_pass_states, resolve_sampler
+from fxcompat.source import SourceFile
+from fxcompat.typecheck import check
+
+SHADERS = """
+float4 VS(float4 p : POSITION) : POSITION { return p; }
+float4 PS() : COLOR0 { return 1; }
+"""
+
+
+def effect(globals_: str = "", states: str = "") -> str:
+    """An effect with `globals_` and one pass T/P setting `states` after its two shaders."""
+    return (
+        globals_
+        + SHADERS
+        + "technique T { pass P {\n"
+        + "VertexShader = compile vs_2_0 VS();\nPixelShader = compile ps_2_0 PS();\n"
+        + states
+        + "\n} }\n"
+    )
+
+
+def model(text: str) -> tuple[EffectModel, DiagnosticSink]:
+    sink = DiagnosticSink()
+    typed = check(parse(preprocess(SourceFile("t.fx", text))))
+    return build(typed, sink, "t"), sink
+
+
+def clean(text: str) -> EffectModel:
+    """The model of `text`, asserting the builder reported nothing."""
+    built, sink = model(text)
+    assert sink.items == [], [d.render() for d in sink.items]
+    return built
+
+
+def states_of(text: str, states: str) -> dict[str, object]:
+    built = clean(effect(text, states))
+    return {
+        s.name + ("" if s.index is None else f"[{s.index}]"): s.value
+        for s in built.techniques[0].passes[0].states
+    }
+
+
+# ---- render states -------------------------------------------------------------------------
+
+
+def test_render_states_get_typed_values() -> None:
+    values = states_of(
+        "texture Tex; sampler2D S = sampler_state { Texture = <Tex>; };",
+        """
+        ZEnable = true; ZWriteEnable = FALSE; ZFunc = LessEqual;
+        AlphaBlendEnable = 1; SrcBlend = SrcAlpha; DestBlend = InvSrcAlpha; BlendOp = RevSubtract;
+        SeparateAlphaBlendEnable = true; SrcBlendAlpha = One; DestBlendAlpha = Zero;
+        BlendOpAlpha = Max; BlendFactor = 0x80FF0000;
+        AlphaTestEnable = true; AlphaFunc = Greater; AlphaRef = 0x80;
+        CullMode = CW; FillMode = Wireframe; ShadeMode = Flat;
+        DepthBias = -0.0005; SlopeScaleDepthBias = 2 * 0.5;
+        StencilEnable = true; StencilFunc = Always; StencilPass = Replace; StencilFail = Keep;
+        StencilZFail = IncrSat; StencilRef = 3; StencilMask = 0xFFFFFFFF; StencilWriteMask = 255;
+        TwoSidedStencilMode = true; CCW_StencilFunc = Never; CCW_StencilPass = Decr;
+        PointSize = 4; PointSpriteEnable = true; Lighting = false; FogEnable = false;
+        SRGBWriteEnable = true; DitherEnable = false; Clipping = true; ScissorTestEnable = true;
+        MultiSampleAntiAlias = false;
+        Sampler[0] = (S); Texture[1] = <Tex>; MinFilter[1] = Point; AddressU[1] = Clamp;
+        """,
+    )
+    assert values == {
+        "ZEnable": True,
+        "ZWriteEnable": False,
+        "ZFunc": "lessequal",
+        "AlphaBlendEnable": True,
+        "SrcBlend": "srcalpha",
+        "DestBlend": "invsrcalpha",
+        "BlendOp": "revsubtract",
+        "SeparateAlphaBlendEnable": True,
+        "SrcBlendAlpha": "one",
+        "DestBlendAlpha": "zero",
+        "BlendOpAlpha": "max",
+        "BlendFactor": Color(1.0, 0.0, 0.0, 128 / 255),
+        "AlphaTestEnable": True,
+        "AlphaFunc": "greater",
+        "AlphaRef": 128,
+        "CullMode": "cw",
+        "FillMode": "wireframe",
+        "ShadeMode": "flat",
+        "DepthBias": -0.0005,
+        "SlopeScaleDepthBias": 1.0,
+        "StencilEnable": True,
+        "StencilFunc": "always",
+        "StencilPass": "replace",
+        "StencilFail": "keep",
+        "StencilZFail": "incrsat",
+        "StencilRef": 3,
+        "StencilMask": 0xFFFFFFFF,
+        "StencilWriteMask": 255,
+        "TwoSidedStencilMode": True,
+        "CCW_StencilFunc": "never",
+        "CCW_StencilPass": "decr",
+        "PointSize": 4.0,
+        "PointSpriteEnable": True,
+        "Lighting": False,
+        "FogEnable": False,
+        "SRGBWriteEnable": True,
+        "DitherEnable": False,
+        "Clipping": True,
+        "ScissorTestEnable": True,
+        "MultiSampleAntiAlias": False,
+        "Sampler[0]": Reference("S", "sampler"),
+        "Texture[1]": Reference("Tex", "texture"),
+        "MinFilter[1]": "point",
+        "AddressU[1]": "clamp",
+    }
+
+
+def test_state_names_and_values_are_case_insensitive_and_keep_the_text() -> None:
+    built = clean(effect(states="cullmode = none; ALPHABLENDENABLE = TRUE; zfunc = LESS_EQUAL;"))
+    p = built.techniques[0].passes[0]
+    assert [s.name for s in p.states] == ["CullMode", "AlphaBlendEnable", "ZFunc"]
+    cull = p.state("CULLMODE")
+    assert cull is not None and cull.value == "none" and cull.text == "none"
+    assert cull.type is not None and cull.type.name == "D3DCULL"
+    assert p.state("zfunc").value == "lessequal"  # type: ignore[union-attr]
+
+
+@pytest.mark.parametrize(
+    ("state", "expected"),
+    [
+        ("CullMode = 1", "none"),
+        ("CullMode = 2", "cw"),
+        ("CullMode = 3", "ccw"),
+        ("SrcBlend = 5", "srcalpha"),
+        ("ZFunc = 4", "lessequal"),
+        ("FillMode = 3", "solid"),
+        ("StencilPass = 3", "replace"),
+    ],
+)
+def test_enums_accept_their_d3d_numbers(state: str, expected: str) -> None:
+    name = state.split()[0]
+    assert states_of("", state + ";")[name] == expected
+
+
+@pytest.mark.parametrize(
+    ("value", "flags"),
+    [
+        ("Red | Green", {"red", "green"}),
+        ("RED|green|Blue|ALPHA", {"red", "green", "blue", "alpha"}),
+        ("0xF", {"red", "green", "blue", "alpha"}),
+        ("5", {"red", "blue"}),
+        ("All", {"red", "green", "blue", "alpha"}),
+        ("0", set()),
+        ("None", set()),
+        ("true", {"red", "green", "blue", "alpha"}),
+        ("Alpha | 1", {"red", "alpha"}),
+    ],
+)
+def test_color_write_enable_is_a_flag_set(value: str, flags: set[str]) -> None:
+    values = states_of("", f"ColorWriteEnable = {value}; ColorWriteEnable3 = {value};")
+    assert values["ColorWriteEnable"] == frozenset(flags)
+    assert values["ColorWriteEnable3"] == frozenset(flags)
+
+
+def test_an_unknown_state_is_a_warning_naming_it_and_is_kept() -> None:
+    built, sink = model(effect(states="Foo = 3;\nCullMode = None;"))
+    (warning,) = sink.items
+    assert warning.severity is Severity.WARNING and warning.code is Code.UNSUPPORTED
+    assert warning.message == "unknown render state 'Foo'"
+    assert warning.span is not None and warning.span.line == 7
+    foo = built.techniques[0].passes[0].states[0]
+    assert (foo.name, foo.value, foo.known) == ("Foo", 3, False)
+
+
+@pytest.mark.parametrize(
+    ("state", "code", "words"),
+    [
+        ("CullMode = Sideways", Code.UNDECLARED, ["'CullMode'", "None, CW or CCW"]),
+        ("CullMode = 7", Code.TYPE_MISMATCH, ["'CullMode'", "D3D numbers 1-3"]),
+        ("ZEnable = 2", Code.TYPE_MISMATCH, ["'ZEnable'", "true or false"]),
+        ("ColorWriteEnable = Red | Purple", Code.UNDECLARED, ["Red, Green, Blue, Alpha"]),
+        ("ColorWriteEnable = 16", Code.TYPE_MISMATCH, ["bits 0x10"]),
+        ("SrcBlend = true", Code.TYPE_MISMATCH, ["'SrcBlend'", "InvSrcAlpha"]),
+        ("StencilRef = 1.5", Code.TYPE_MISMATCH, ["'StencilRef'", "not an integer"]),
+        ("DepthBias = Bias", Code.TYPE_MISMATCH, ["'DepthBias'", "a float constant"]),
+        ("BlendFactor = float2(1, 0)", Code.TYPE_MISMATCH, ["3 or 4 components"]),
+        ("Texture[0] = <Nope>", Code.UNDECLARED, ["'Texture'", "<TextureName>"]),
+        ("Sampler[0] = (Tex)", Code.TYPE_MISMATCH, ["not a sampler"]),
+        ("CullMode[0] = None", Code.BAD_INDEX, ["takes no index"]),
+        ("Texture[300] = <Tex>", Code.INDEX_OUT_OF_BOUNDS, ["0-260"]),
+    ],
+)
+def test_a_bad_value_is_an_error_naming_the_state_and_the_allowed_values(
+    state: str, code: Code, words: list[str]
+) -> None:
+    _, sink = model(effect("texture Tex;", f"        {state};"))
+    (error,) = sink.errors
+    assert error.code is code
+    for word in words:
+        assert word in error.message
+    assert error.span is not None and (error.span.line, error.span.col) == (7, 9)
+
+
+def test_a_bad_value_stops_compilation_with_a_located_fxc_style_message(tmp_path: Path) -> None:
+    path = tmp_path / "bad.fx"
+    path.write_text(effect(states="    SrcBlend = Everything;"), encoding="utf-8")
+    with pytest.raises(FxError) as info:
+        compile_effect(path)
+    text = str(info.value)
+    assert (
+        "bad.fx(7,5): error X3004: invalid value 'Everything' for render state 'SrcBlend'" in text
+    )
+    assert "expected Zero, One, SrcColor" in text
+    assert "\n        SrcBlend = Everything;\n        ^~~~~~~~" in text
+
+
+def test_a_state_naming_a_parameter_is_bound_to_it() -> None:
+    values = states_of(
+        "int Ref = 128; bool Blend = true;", "AlphaRef = <Ref>; AlphaBlendEnable = (Blend);"
+    )
+    assert values == {
+        "AlphaRef": Reference("Ref", "parameter"),
+        "AlphaBlendEnable": Reference("Blend", "parameter"),
+    }
+
+
+def test_fixed_function_and_texture_stage_states_are_typed() -> None:
+    values = states_of(
+        "float4x4 W; float4 Diffuse;",
+        """
+        ColorOp[0] = Modulate; ColorArg1[0] = Texture | Complement; TexCoordIndex[1] = 1;
+        TextureTransformFlags[0] = Count2 | Projected; Wrap0 = U | V;
+        LightEnable[2] = true; LightType[2] = Directional; LightDirection[2] = float3(0, -1, 0);
+        MaterialDiffuse = (Diffuse); WorldTransform[0] = <W>; FogColor = 0xFF808080;
+        """,
+    )
+    assert values["ColorOp[0]"] == "modulate"
+    assert values["ColorArg1[0]"] == 2 | 16
+    assert values["TextureTransformFlags[0]"] == 2 | 256
+    assert values["Wrap0"] == frozenset({"u", "v"})
+    assert values["LightType[2]"] == "directional"
+    assert values["LightDirection[2]"] == (0.0, -1.0, 0.0)
+    assert values["MaterialDiffuse"] == Reference("Diffuse", "parameter")
+    assert values["WorldTransform[0]"] == Reference("W", "parameter")
+    assert values["FogColor"] == Color(128 / 255, 128 / 255, 128 / 255, 1.0)
+
+
+def test_every_state_the_brief_names_is_in_the_table() -> None:
+    names = (
+        "ZEnable ZWriteEnable ZFunc AlphaBlendEnable SrcBlend DestBlend BlendOp "
+        "SeparateAlphaBlendEnable SrcBlendAlpha DestBlendAlpha BlendOpAlpha BlendFactor "
+        "ColorWriteEnable ColorWriteEnable1 ColorWriteEnable2 ColorWriteEnable3 AlphaTestEnable "
+        "AlphaFunc AlphaRef CullMode FillMode ShadeMode DepthBias SlopeScaleDepthBias "
+        "ScissorTestEnable MultiSampleAntiAlias StencilEnable StencilFunc StencilPass "
+        "StencilFail StencilZFail StencilRef StencilMask StencilWriteMask TwoSidedStencilMode "
+        "CCW_StencilFunc CCW_StencilPass CCW_StencilFail CCW_StencilZFail PointSize "
+        "PointSpriteEnable Lighting FogEnable SRGBWriteEnable DitherEnable Clipping Sampler "
+        "Texture MinFilter MagFilter MipFilter AddressU AddressV AddressW BorderColor"
+    ).split()
+    missing = [n for n in names if render_state(n) is None]
+    assert missing == []
+    assert all(normalize(s.name) == key for key, s in RENDER_STATES.items())
+
+
+# ---- sampler states ------------------------------------------------------------------------
+
+
+def test_sampler_fields_are_typed() -> None:
+    built = clean(
+        effect(
+            """
+            texture2D Tex;
+            sampler2D S = sampler_state {
+                Texture = (Tex); MinFilter = Anisotropic; MagFilter = LINEAR; MipFilter = None;
+                AddressU = Wrap; AddressV = Border; AddressW = MirrorOnce;
+                BorderColor = 0x80FF0000; MaxAnisotropy = 8; MaxMipLevel = 2;
+                MipLODBias = -0.5; SRGBTexture = true; MaxLOD = 4; MinLOD = 1;
+            };
+            """
+        )
+    )
+    s = built.samplers["S"]
+    assert s.texture == "Tex" and s.reduction is None
+    assert s.states == {
+        "MinFilter": "anisotropic",
+        "MagFilter": "linear",
+        "MipFilter": "none",
+        "AddressU": "wrap",
+        "AddressV": "border",
+        "AddressW": "mirroronce",
+        "BorderColor": Color(1.0, 0.0, 0.0, 128 / 255),
+        "MaxAnisotropy": 8,
+        "MaxMipLevel": 2,
+        "MipMapLodBias": -0.5,
+        "SRGBTexture": True,
+        "MaxLOD": 4.0,
+        "MinLOD": 1.0,
+    }
+    assert [f.text for f in s.fields][:2] == ["Tex", "Anisotropic"]
+    settings = resolve_sampler(s)
+    assert settings.anisotropy == 8.0 and settings.border == (1.0, 0.0, 0.0, 128 / 255)
+
+
+def test_border_color_as_a_float4() -> None:
+    built = clean(effect("sampler2D S = sampler_state { BorderColor = float4(0, 0.5, 1, 1); };"))
+    assert built.samplers["S"].states["BorderColor"] == Color(0.0, 0.5, 1.0, 1.0)
+
+
+@pytest.mark.parametrize(
+    ("name", "parts"),
+    [
+        ("MIN_MAG_MIP_POINT", ("point", "point", "point", None)),
+        ("MIN_MAG_MIP_LINEAR", ("linear", "linear", "linear", None)),
+        ("MIN_MAG_POINT_MIP_LINEAR", ("point", "point", "linear", None)),
+        ("MIN_POINT_MAG_LINEAR_MIP_POINT", ("point", "linear", "point", None)),
+        ("MIN_POINT_MAG_MIP_LINEAR", ("point", "linear", "linear", None)),
+        ("MIN_LINEAR_MAG_MIP_POINT", ("linear", "point", "point", None)),
+        ("MIN_LINEAR_MAG_POINT_MIP_LINEAR", ("linear", "point", "linear", None)),
+        ("MIN_MAG_LINEAR_MIP_POINT", ("linear", "linear", "point", None)),
+        ("ANISOTROPIC", ("anisotropic", "anisotropic", "linear", None)),
+        ("COMPARISON_MIN_MAG_MIP_LINEAR", ("linear", "linear", "linear", "comparison")),
+        ("COMPARISON_ANISOTROPIC", ("anisotropic", "anisotropic", "linear", "comparison")),
+        ("MAXIMUM_MIN_MAG_MIP_POINT", ("point", "point", "point", "maximum")),
+        ("Linear", ("linear", "linear", "linear", None)),
+    ],
+)
+def test_d3d10_filter_names_map_to_min_mag_mip(name: str, parts: tuple[str, ...]) -> None:
+    assert filter_parts(name) == parts
+    built = clean(effect(f"SamplerState S = sampler_state {{ Filter = {name}; }};"))
+    s = built.samplers["S"]
+    assert (s.states["MinFilter"], s.states["MagFilter"], s.states["MipFilter"]) == parts[:3]
+    assert s.reduction == parts[3]
+
+
+def test_d3d10_sampler_state_and_texture2d_declarations() -> None:
+    built = clean(
+        effect(
+            """
+            Texture2D Diffuse;
+            SamplerState Linear {
+                Filter = MIN_MAG_MIP_LINEAR; AddressU = WRAP; AddressV = MIRROR;
+            };
+            SamplerComparisonState Shadow {
+                Filter = COMPARISON_MIN_MAG_LINEAR_MIP_POINT; ComparisonFunc = LESS_EQUAL;
+                AddressU = BORDER; BorderColor = float4(1, 1, 1, 1);
+            };
+            """
+        )
+    )
+    assert list(built.textures) == ["Diffuse"]
+    linear, shadow = built.samplers["Linear"], built.samplers["Shadow"]
+    assert linear.texture is None
+    assert linear.states["MipFilter"] == "linear" and linear.states["AddressV"] == "mirror"
+    assert shadow.reduction == "comparison" and shadow.states["ComparisonFunc"] == "lessequal"
+    assert shadow.states["MipFilter"] == "point"
+
+
+def test_later_sampler_fields_override_what_filter_set() -> None:
+    built = clean(effect("sampler2D S = sampler_state { Filter = Linear; MipFilter = Point; };"))
+    assert built.samplers["S"].states["MipFilter"] == "point"
+
+
+def test_bad_sampler_fields() -> None:
+    _, sink = model(
+        effect(
+            """
+            texture T;
+            sampler2D A = sampler_state { MinFilter = Blurry; };
+            sampler2D B = sampler_state { Texture = <Missing>; };
+            sampler2D C = sampler_state { Foo = 1; Filter = MIN_MAG_LINEAR; };
+            """
+        )
+    )
+    messages = [(d.severity, d.code, d.message) for d in sink.items]
+    assert messages[0][:2] == (Severity.ERROR, Code.UNDECLARED)
+    assert "sampler state 'MinFilter'" in messages[0][2] and "Anisotropic" in messages[0][2]
+    assert messages[1][:2] == (Severity.ERROR, Code.UNDECLARED)
+    assert "sampler state 'Texture'" in messages[1][2]
+    assert messages[2] == (Severity.WARNING, Code.UNSUPPORTED, "unknown sampler state 'Foo'")
+    assert messages[3][0] is Severity.ERROR and "D3D10 filter" in messages[3][2]
+
+
+def test_every_sampler_is_listed_with_the_texture_it_reads() -> None:
+    built = clean(
+        effect(
+            "texture A; texture B; sampler2D SA = sampler_state { texture = <A>; };\n"
+            "sampler2D Bare; samplerCUBE SB = sampler_state { Texture = (B); };"
+        )
+    )
+    assert {n: s.texture for n, s in built.samplers.items()} == {
+        "SA": "A",
+        "Bare": None,
+        "SB": "B",
+    }
+    assert list(built.textures) == ["A", "B"]
+    assert all(built.parameters[n].is_sampler for n in built.samplers)
+
+
+# ---- parameters ----------------------------------------------------------------------------
+
+
+def test_parameter_defaults_are_evaluated_as_constants() -> None:
+    built = clean(
+        effect(
+            """
+            static const float PI = 3.14159265358979;
+            float Neg = -2.5;
+            float Sum = 1 + 2 * 3 - 8 / 4;
+            float TwoPi = PI * 2;
+            float3 Dir = normalize(float3(1, 1, 0));
+            float Angle = radians(90);
+            float4 Splat = 0.5;
+            float2 Pairs[3] = { float2(1, 2), {3, 4}, -5, 6 };
+            float4x4 Scale = { 2, 0, 0, 0,  0, 3, 0, 0,  0, 0, 4, 0,  1, 2, 3, 1 };
+            float2x3 M23 = float2x3(1, 2, 3, 4, 5, 6);
+            int Count = 2.9;
+            int NegInt = -7;
+            bool Flags[3] = { 1, 0, 2 };
+            uint Mask = 0xFF | 0x100;
+            float Half = (float)1 / 2;
+            """
+        )
+    )
+    d = {n: p.default for n, p in built.parameters.items()}
+    np.testing.assert_allclose(d["Neg"], -2.5)
+    np.testing.assert_allclose(d["Sum"], 5.0)
+    np.testing.assert_allclose(d["TwoPi"], 2 * 3.14159265358979)
+    np.testing.assert_allclose(d["Dir"], [0.5**0.5, 0.5**0.5, 0.0])
+    np.testing.assert_allclose(d["Angle"], np.pi / 2)
+    np.testing.assert_array_equal(d["Splat"], [0.5, 0.5, 0.5, 0.5])
+    np.testing.assert_array_equal(d["Pairs"], [[1, 2], [3, 4], [-5, 6]])
+    scale = d["Scale"]
+    assert isinstance(scale, np.ndarray) and scale.shape == (4, 4) and scale.dtype == np.float64
+    np.testing.assert_array_equal(scale[3], [1, 2, 3, 1])  # row 3 = translation, row-major
+    np.testing.assert_array_equal(d["M23"], [[1, 2, 3], [4, 5, 6]])
+    np.testing.assert_array_equal(d["Count"], 2.0)
+    np.testing.assert_array_equal(d["NegInt"], -7.0)
+    np.testing.assert_array_equal(d["Flags"], [1.0, 0.0, 1.0])
+    np.testing.assert_array_equal(d["Mask"], 0x1FF)
+    np.testing.assert_array_equal(d["Half"], 0.5)
+    assert built.statics["PI"].storage == ("static", "const")
+
+
+def test_struct_defaults_are_dicts_by_field() -> None:
+    built = clean(
+        effect(
+            """
+            struct Light { float3 Dir; float4 Color; int On; };
+            Light Sun = { 0, -1, 0, 1, 0.5, 0.25, 1, 3.7 };
+            """
+        )
+    )
+    sun = built.parameters["Sun"].default
+    assert isinstance(sun, dict) and list(sun) == ["Dir", "Color", "On"]
+    np.testing.assert_array_equal(sun["Dir"], [0, -1, 0])
+    np.testing.assert_array_equal(sun["Color"], [1, 0.5, 0.25, 1])
+    np.testing.assert_array_equal(sun["On"], 3.0)
+
+
+def test_array_of_structs_default() -> None:
+    built = clean(effect("struct P { float2 a; float b; };\nP Ps[2] = { {1, 2, 3}, {4, 5, 6} };"))
+    ps = built.parameters["Ps"].default
+    assert isinstance(ps, tuple) and len(ps) == 2
+    np.testing.assert_array_equal(ps[1]["b"], 6.0)  # type: ignore[index,call-overload]
+
+
+def test_a_default_that_is_not_constant_is_a_warning() -> None:
+    built, sink = model(effect("float A; float B = A * 2; float3 C = {1, 2};"))
+    messages = [d.message for d in sink.items]
+    assert messages[0] == "default of 'B' is not constant: 'A' is not a constant"
+    assert messages[1].startswith("default of 'C' is not constant: a float3 needs 3 values")
+    assert built.parameters["B"].default is None
+
+
+def test_storage_modifiers_semantic_and_register() -> None:
+    built = clean(
+        effect(
+            """
+            float4x4 WVP : WorldViewProjection;
+            shared float Time : TIME;
+            extern float Ext;
+            const float Konst = 2;
+            uniform float U;
+            row_major float4x4 RM : register(c4);
+            static float Hidden = 1;
+            """
+        )
+    )
+    p = built.parameters
+    assert p["WVP"].semantic == "WORLDVIEWPROJECTION" and p["WVP"].storage == ("uniform",)
+    assert p["Time"].storage == ("uniform", "shared") and p["Time"].semantic == "TIME"
+    assert p["Ext"].storage == ("extern",)
+    assert p["Konst"].storage == ("uniform", "const")
+    assert p["U"].storage == ("uniform",)
+    assert p["RM"].modifiers == ("row_major",) and p["RM"].register == "register(c4)"
+    assert "Hidden" not in p and built.statics["Hidden"].storage == ("static",)
+
+
+def test_annotations_of_every_type_are_typed() -> None:
+    built = clean(
+        effect(
+            """
+            float Shininess <
+                string UIName = "Shininess"; string UIWidget = "slider";
+                float UIMin = 1; float UIMax = 128.0; int UISteps = 10; bool UIVisible = true;
+                float3 UIColor = {1, 0.5, 0}; int2 Range = int2(-1, 3.9);
+                float2x2 Basis = {1, 0, 0, 1}; half Half = -0.5;
+            > = 32;
+            """
+        )
+        .replace(
+            "technique T {", 'technique T < string Script = "Technique=T;"; int Order = 2; > {'
+        )
+        .replace("pass P {", "pass P < bool Hidden = false; float Scale = 2; > {")
+    )
+    a = {n: (str(x.type), x.value) for n, x in built.parameters["Shininess"].annotations.items()}
+    assert a == {
+        "UIName": ("string", "Shininess"),
+        "UIWidget": ("string", "slider"),
+        "UIMin": ("float", 1.0),
+        "UIMax": ("float", 128.0),
+        "UISteps": ("int", 10),
+        "UIVisible": ("bool", True),
+        "UIColor": ("float3", (1.0, 0.5, 0.0)),
+        "Range": ("int2", (-1, 3)),
+        "Basis": ("float2x2", ((1.0, 0.0), (0.0, 1.0))),
+        "Half": ("half", -0.5),
+    }
+    assert isinstance(a["UISteps"][1], int) and isinstance(a["UIVisible"][1], bool)
+    technique = built.techniques[0]
+    assert {n: x.value for n, x in technique.annotations.items()} == {
+        "Script": "Technique=T;",
+        "Order": 2,
+    }
+    assert {n: x.value for n, x in technique.passes[0].annotations.items()} == {
+        "Hidden": False,
+        "Scale": 2.0,
+    }
+
+
+def test_an_annotation_that_does_not_fit_its_type_is_a_warning_and_kept_as_text() -> None:
+    built, sink = model(effect('float A < float UIMin = "low"; string S = 3; >;'))
+    assert [d.message for d in sink.items] == [
+        "annotation 'UIMin': a float annotation cannot hold a string",
+        "annotation 'S': a string annotation needs a string literal",
+    ]
+    assert built.parameters["A"].annotations["UIMin"].value == '"low"'
+
+
+def test_compile_arguments_are_constants() -> None:
+    text = effect().replace(
+        "float4 VS(float4 p : POSITION)",
+        "float4 VS(float4 p : POSITION, uniform float k, uniform float2 o)",
+    )
+    built = clean(text.replace("compile vs_2_0 VS()", "compile vs_2_0 VS(-2, float2(1, 0.5))"))
+    vertex = built.techniques[0].passes[0].vertex
+    assert vertex is not None and vertex.args == (-2.0, (1.0, 0.5))
+
+
+def test_a_shader_state_that_is_not_compile_or_null_is_an_error() -> None:
+    _, sink = model(effect("float4 Shader;", "PixelShader = (Shader);"))
+    (error,) = sink.errors
+    assert error.code is Code.UNSUPPORTED and "PixelShader = Shader" in error.message
+
+
+# ---- the runtime reads the typed values ----------------------------------------------------
+
+
+def test_runtime_pass_states_follow_the_typed_values() -> None:
+    built = clean(
+        effect(
+            "",
+            "CullMode = 1; ZEnable = false; ZWriteEnable = 0; ZFunc = 8; "
+            "AlphaBlendEnable = TRUE; SrcBlend = SrcAlpha; DestBlend = 6; BlendOp = Max;",
+        )
+    )
+    sink = DiagnosticSink()
+    states = resolve_pass_states(built.techniques[0].passes[0], sink)
+    assert sink.items == []
+    assert states.cull is None and states.depth_test is False and states.depth_write is False
+    assert states.depth_func == "1" and states.blend is True
+    assert states.blend_func == (0x0302, 0x0303) and states.blend_op == 0x8008
+
+
+def test_runtime_reports_states_it_does_not_apply() -> None:
+    built, _ = model(effect("float Bias;", "FillMode = Wireframe; Foo = 1; CullMode = (Bias);"))
+    sink = DiagnosticSink()
+    resolve_pass_states(built.techniques[0].passes[0], sink)
+    assert [d.message for d in sink.items] == [
+        "render state 'FillMode' is not applied yet",
+        "render state 'CullMode' bound to 'Bias' is not applied yet",
+    ]
