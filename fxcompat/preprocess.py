@@ -32,9 +32,10 @@ import gc
 import os
 import re
 from bisect import bisect_left
-from collections.abc import Callable, Iterator, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence, Set
 from contextlib import contextmanager
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import NamedTuple
 
 from fxcompat.diagnostics import Code, FxError
@@ -57,7 +58,9 @@ MAX_FILE_BYTES = 16 * 1024 * 1024
 _COMMENT_RE = re.compile(r'(?P<string>"(?:\\.|[^"\\])*"?)|//.*|/\*.*?\*/|(?P<open>/\*.*)')
 _DIRECTIVE_RE = re.compile(r"[ \t]*#[ \t]*([A-Za-z_][0-9A-Za-z_]*)?", re.ASCII)
 _NAME_RE = re.compile(r"[A-Za-z_][0-9A-Za-z_]*", re.ASCII)
-_WORD_CHARS = frozenset("0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz_.")
+_NAME_CHARS = frozenset("0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz_")
+_WORD_CHARS = _NAME_CHARS | {"."}  # what a name or number before a macro's name may end with
+_FEW_MACROS = 32  # up to this many macros, lines are searched for all their names at once
 _CONTINUED_RE = re.compile(r"\\[ \t]*$", re.MULTILINE)  # a backslash ending a line
 _DRIVE_RE = re.compile(r"[A-Za-z]:")
 _CONDITIONALS = frozenset({"if", "ifdef", "ifndef", "elif", "else", "endif"})
@@ -216,6 +219,14 @@ def _initial_macros(defines: Mapping[str, str]) -> dict[str, Macro]:
         body = define_body(tokenize(_strip_line(value, False)[0]), name, None, None)
         macros[name] = Macro(name, body, plain=is_plain(body))
     return macros
+
+
+@lru_cache(maxsize=32)
+def _mentions(names: frozenset[str]) -> re.Pattern[str]:
+    """A pattern for any of `names` not followed by a name character (the character before
+    is checked by the caller: a look-behind would keep `re` from skipping ahead quickly)."""
+    words = "|".join(re.escape(name) for name in sorted(names, key=len, reverse=True))
+    return re.compile(f"(?:{words})(?![0-9A-Za-z_])")
 
 
 def _directory(name: str) -> str:
@@ -379,6 +390,8 @@ class _Run:
             self._survey(state, feed)
         while feed.busy and feed.busy[-1] < feed.pos:
             feed.busy.pop()  # taken as arguments of a macro call spanning lines
+        if feed.busy and feed.busy[-1] == feed.pos:
+            return
         stop = min(feed.busy[-1], feed.block_end) if feed.busy else feed.block_end
         stop = min(stop, feed.pos + max(MAX_OUTPUT_LINES - len(self.lines), 0))
         presumed, delta = state.presumed, state.delta
@@ -410,16 +423,19 @@ class _Run:
         if not state.active():
             return
         spliced = feed.spliced[bisect_left(feed.spliced, start) : bisect_left(feed.spliced, end)]
-        joined = "\n".join([logical.text for logical in feed.lines[start:end]])
-        names = self.macros.keys() & set(_NAME_RE.findall(joined))
         busy = set(spliced)
-        if names:
-            words = "|".join(re.escape(name) for name in sorted(names, key=len, reverse=True))
-            line, seen = start, 0
-            for found in re.finditer(rf"(?<![0-9A-Za-z_])(?:{words})(?![0-9A-Za-z_])", joined):
-                line += joined.count("\n", seen, found.start())
-                seen = found.start()
-                busy.add(line)
+        joined = "\n".join([logical.text for logical in feed.lines[start:end]])
+        names: Set[str] = self.macros.keys()
+        if len(names) > _FEW_MACROS:  # a long alternation is slower than listing every name
+            names = names & set(_NAME_RE.findall(joined))
+        line, seen = start, 0
+        for found in _mentions(frozenset(names)).finditer(joined) if names else ():
+            at = found.start()
+            if at and joined[at - 1] in _NAME_CHARS:
+                continue  # the end of a longer name
+            line += joined.count("\n", seen, at)
+            seen = at
+            busy.add(line)
         feed.busy = sorted(busy, reverse=True)
 
     def _line(self, state: _FileState, logical: _Logical, feed: _Feed) -> None:
@@ -479,10 +495,11 @@ class _Run:
         text = head + render(out, last) if changed else logical.text
         origin = LineOrigin(state.presumed, where.presumed_line, changed or logical.height > 1)
         self._emit(text, origin)
-        for joined in (logical, *taken):
-            first = 1 if joined is logical else 0
-            for extra in range(first, joined.height):
-                self._emit("", LineOrigin(state.presumed, joined.line + extra + state.delta))
+        if taken or logical.height > 1:
+            for joined in (logical, *taken):
+                first = 1 if joined is logical else 0
+                for extra in range(first, joined.height):
+                    self._emit("", LineOrigin(state.presumed, joined.line + extra + state.delta))
 
     def _first_macro(self, text: str) -> int:
         """Where the first macro name in `text` starts, if the text before it can be copied as

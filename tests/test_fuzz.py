@@ -128,3 +128,8 @@ def test_a_prototype_is_completed_by_its_later_definition(tmp_path: Any) -> None
 def test_calling_a_function_that_is_never_defined_is_an_error() -> None:
     found = diagnostics_of("float Tone(float x);\nfloat f() { return Tone(1); }")
     assert found == [("X3501", "function 'Tone' is called but never defined")]
+
+
+def test_bitwise_operators_need_integers_as_in_fxc() -> None:
+    found = diagnostics_of("float f(float a, int b) { return (a & 1) + (b | 2); }")
+    assert found == [("X3082", "operator '&' needs int or uint operands, not 'float'")]

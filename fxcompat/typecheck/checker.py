@@ -465,6 +465,10 @@ class Checker:
         operand_type, _ = common
         if expr.op in _LOGICAL:
             operand_type = with_kind(operand_type, Kind.BOOL)
+        if expr.op in _BITWISE and operand_type.kind not in (Kind.INT, Kind.UINT):
+            message = f"operator {expr.op!r} needs int or uint operands, not '{operand_type}'"
+            self.sink.error(Code.INTEGER_REQUIRED, message, expr.span)
+            return dataclasses.replace(expr, left=left, right=right), ERROR
         what = f"operator {expr.op!r}"
         left = self.convert(left, lt, operand_type, what)
         right = self.convert(right, rt, operand_type, what)
