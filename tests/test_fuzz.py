@@ -133,3 +133,17 @@ def test_calling_a_function_that_is_never_defined_is_an_error() -> None:
 def test_bitwise_operators_need_integers_as_in_fxc() -> None:
     found = diagnostics_of("float f(float a, int b) { return (a & 1) + (b | 2); }")
     assert found == [("X3082", "operator '&' needs int or uint operands, not 'float'")]
+
+
+def test_fixed_function_pixel_stage_keeps_a_flat_colour_flat(ctx: Any, tmp_path: Any) -> None:
+    from fxcompat.compiler import compile_effect
+
+    path = tmp_path / "flat.fx"
+    path.write_text(
+        "struct O { float4 p : POSITION0; nointerpolation float4 c : COLOR0; };\n"
+        "O VS(float4 p : POSITION0, float4 c : COLOR0) { O o; o.p = p; o.c = c; return o; }\n"
+        "technique T { pass P { VertexShader = compile vs_2_0 VS(); PixelShader = NULL; } }\n"
+    )
+    p = compile_effect(path).translation.passes[0]
+    assert "flat in vec4 v_COLOR0;" in p.fragment
+    ctx.program(vertex_shader=p.vertex, fragment_shader=p.fragment).release()

@@ -373,7 +373,8 @@ def fixed_function_pixel(varyings: dict[str, Varying], interface: Interface) -> 
     decls = ["layout(location = 0) out vec4 o_COLOR0;"]
     value = "vec4(1.0)"
     if colour is not None:
-        decls.insert(0, f"in {colour.glsl_type} {colour.name};")
+        flat = "flat " if colour.flat else ""
+        decls.insert(0, f"{flat}in {colour.glsl_type} {colour.name};")
         value = _converted(colour.name, colour.type, FLOAT4)
     interface.outputs.append(FragmentOutput("COLOR0", "o_COLOR0", 0))
     lines = [
