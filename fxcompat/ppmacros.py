@@ -152,10 +152,10 @@ def quote(text: str) -> str:
 class Macro:
     # A macro: its name and replacement tokens, where parameters are tokens of kind 'param'
     # ('raw' next to '##', whose operands are not expanded first), '#param' is one token of
-    # kind 'stringize' and '##' is kind 'paste'. `params` is None for
-    # an object-like macro; a variadic one ends with '__VA_ARGS__'. `plain`: the body has no
-    # parameters and no operators, so it is copied as it is. `dynamic` names a built-in whose
-    # body is computed where it is used ('__LINE__' or '__FILE__').
+    # kind 'stringize' and '##' is kind 'paste'. `params` is None for an object-like macro; a
+    # variadic one's end with '__VA_ARGS__'. `plain`: the body has no parameters and no
+    # operators, so it is copied as it is. `dynamic` names a built-in whose body is computed
+    # where it is used ('__LINE__' or '__FILE__').
     name: str
     body: tuple[Token, ...]
     params: tuple[str, ...] | None = None
@@ -258,10 +258,8 @@ def define_body(
         body.append(Token(kind, tok.text, lead, tok.col))
         i += 1
     for k, tok in enumerate(body):  # a parameter next to '##' is pasted as written
-        if tok.kind == "param" and "paste" in (
-            body[k - 1].kind if k else "",
-            _kind_at(body, k + 1),
-        ):
+        before = body[k - 1].kind if k else ""
+        if tok.kind == "param" and "paste" in (before, _kind_at(body, k + 1)):
             body[k] = tok._replace(kind="raw")
     for edge, ends in (("start", body[:1]), ("end", body[-1:])):
         if ends and ends[0].kind == "paste":
@@ -457,16 +455,17 @@ class _Expansion:
         i = len(pending) - 1
         while i >= 0 and pending[i].kind in ("empty", "end"):
             i -= 1
-        if i >= 0 and pending[i].text != "(":
+        line = None
+        if i < 0:  # nothing left in hand: the '(' may start the next line
+            line = self.more(True) if self.more is not None and depth == 0 else None
+            if line is None:
+                return False
+            i = 0
+        elif pending[i].text != "(":
             return False
-        if i < 0 and (self.more is None or depth > 0):
-            return False
-        line = self.more(True) if i < 0 and self.more is not None else None
-        if i < 0 and line is None:
-            return False
-        for tok in reversed(pending[max(i, 0) :]):
+        for tok in reversed(pending[i:]):
             self._read(tok)
-        del pending[max(i, 0) :]
+        del pending[i:]
         if line is not None:
             pending.extend(line[:0:-1])  # all but the '(' the line starts with
         return True

@@ -1,12 +1,13 @@
 """The preprocessor stage: `.fx` text in, expanded text and a `LineMap` back to the sources out.
 
-This module owns everything that happens to effect text before parsing: backslash-newline
-splicing, comment removal, `#include` and its sandbox, object-like `#define`/`#undef` and their
-expansion (with C's rule that a macro is not expanded again inside its own expansion), the
-conditionals `#if`/`#ifdef`/`#ifndef`/`#elif`/`#else`/`#endif` with a small integer evaluator
-of its own, `#error`, `#line`, `#pragma`, the predefined macros, and the bounds that keep hostile
-input from hanging it (include depth, conditional depth, expansion size, output size). It writes
-one output line per input line, so later stages map any position back through the `LineMap`.
+This module owns the lines, files and directives of effect text before parsing: backslash-newline
+splicing, comment removal, `#include` and its sandbox, `#define`/`#undef`, the conditionals
+`#if`/`#ifdef`/`#ifndef`/`#elif`/`#else`/`#endif` (evaluated by `fxcompat.ppexpr`), `#error`,
+`#line`, `#pragma`, the predefined macros, and the bounds that keep hostile input from hanging
+it (include depth, conditional depth, output size). Tokens and macro expansion, object-like and
+function-like, live in `fxcompat.ppmacros`, with their own bounds (expansion size, nesting of
+calls in arguments). It writes one output line per input line, so later stages map any
+position back through the `LineMap`.
 
 Choices worth knowing:
 
@@ -22,8 +23,13 @@ Choices worth knowing:
   comment on one line becomes spaces of the same length. A block comment that starts on a
   directive line and ends on a later one joins those lines into the directive, as in C; in
   other text it keeps its newlines.
+* A macro call whose arguments run over several lines is joined onto the line of its first
+  token, as one line, and the lines it took in are left empty, so the line count stays; a
+  directive among those lines is an error (C leaves that undefined).
 * Redefining a macro silently replaces it, and extra tokens after `#endif`, `#else`, `#ifdef`,
   `#ifndef` and `#undef` are ignored, as old compilers did (there is no warning channel here).
+* Big files are fast paths: stretches of lines without a `#` are searched for macro names in
+  one pass and copied as they are where there are none.
 """
 
 from __future__ import annotations
@@ -420,7 +426,7 @@ class _Run:
         after = bisect_left(feed.hashes, start)
         end = feed.hashes[after] if after < len(feed.hashes) else len(feed.lines)
         feed.block_end, feed.busy = end, []
-        if not state.active():
+        if not state.active() or end == start:
             return
         spliced = feed.spliced[bisect_left(feed.spliced, start) : bisect_left(feed.spliced, end)]
         busy = set(spliced)

@@ -198,7 +198,8 @@ def test_an_unknown_state_is_a_warning_naming_it_and_is_kept() -> None:
         ("ColorWriteEnable = 16", Code.TYPE_MISMATCH, ["bits 0x10"]),
         ("SrcBlend = true", Code.TYPE_MISMATCH, ["'SrcBlend'", "InvSrcAlpha"]),
         ("StencilRef = 1.5", Code.TYPE_MISMATCH, ["'StencilRef'", "not an integer"]),
-        ("DepthBias = Bias", Code.TYPE_MISMATCH, ["'DepthBias'", "a float constant"]),
+        ("DepthBias = Bias", Code.UNDECLARED, ["'DepthBias'", "a float constant"]),
+        ("DepthBias = <Tex>", Code.TYPE_MISMATCH, ["'Tex' is a texture", "a float constant"]),
         ("BlendFactor = float2(1, 0)", Code.TYPE_MISMATCH, ["3 or 4 components"]),
         ("Texture[0] = <Nope>", Code.UNDECLARED, ["'Texture'", "<TextureName>"]),
         ("Sampler[0] = (Tex)", Code.TYPE_MISMATCH, ["not a sampler"]),
@@ -238,6 +239,14 @@ def test_a_state_naming_a_parameter_is_bound_to_it() -> None:
         "AlphaRef": Reference("Ref", "parameter"),
         "AlphaBlendEnable": Reference("Blend", "parameter"),
     }
+
+
+def test_a_state_reads_the_value_of_a_constant_global() -> None:
+    values = states_of(
+        "static const int REF = 0x40; static const float BIAS = -0.5;",
+        "AlphaRef = REF * 2; DepthBias = BIAS; StencilRef = (REF);",
+    )
+    assert values == {"AlphaRef": 128, "DepthBias": -0.5, "StencilRef": 64}
 
 
 def test_fixed_function_and_texture_stage_states_are_typed() -> None:
@@ -498,6 +507,8 @@ def test_storage_modifiers_semantic_and_register() -> None:
             const float Konst = 2;
             uniform float U;
             row_major float4x4 RM : register(c4);
+            float4 PerStage : register(vs, c15) : register(ps, c0);
+            cbuffer Frame { float4 Packed : packoffset(c1.y); };
             static float Hidden = 1;
             """
         )
@@ -509,6 +520,8 @@ def test_storage_modifiers_semantic_and_register() -> None:
     assert p["Konst"].storage == ("uniform", "const")
     assert p["U"].storage == ("uniform",)
     assert p["RM"].modifiers == ("row_major",) and p["RM"].register == "register(c4)"
+    assert p["PerStage"].register == "register(vs, c15)"
+    assert p["Packed"].register == "packoffset(c1.y)"
     assert "Hidden" not in p and built.statics["Hidden"].storage == ("static",)
 
 
@@ -606,3 +619,65 @@ def test_runtime_reports_states_it_does_not_apply() -> None:
         "render state 'FillMode' is not applied yet",
         "render state 'CullMode' bound to 'Bias' is not applied yet",
     ]
+
+
+# ---- D3D10 state objects -------------------------------------------------------------------
+
+
+def test_d3d10_state_objects_are_typed_and_passes_reference_them() -> None:
+    text = effect(
+        """
+        BlendState AlphaBlend {
+            BlendEnable[0] = TRUE; SrcBlend = SRC_ALPHA; DestBlend = INV_SRC_ALPHA;
+            RenderTargetWriteMask[0] = 0x0F;
+        };
+        DepthStencilState NoDepth { DepthEnable = FALSE; DepthWriteMask = ZERO; };
+        RasterizerState NoCull { CullMode = NONE; FillMode = WIREFRAME; };
+        """,
+        "SetBlendState(AlphaBlend, float4(0, 0, 0, 0), 0xFFFFFFFF);\n"
+        "SetDepthStencilState(NoDepth, 0); SetRasterizerState(NoCull);\n"
+        "SetGeometryShader(NULL);",
+    )
+    built = clean(text)
+    assert list(built.parameters) == [] and list(built.samplers) == []
+    objects = {
+        name: {f.name + ("" if f.index is None else f"[{f.index}]"): f.value for f in o.fields}
+        for name, o in built.state_objects.items()
+    }
+    assert objects == {
+        "AlphaBlend": {
+            "BlendEnable[0]": True,
+            "SrcBlend": "srcalpha",
+            "DestBlend": "invsrcalpha",
+            "RenderTargetWriteMask[0]": frozenset({"red", "green", "blue", "alpha"}),
+        },
+        "NoDepth": {"DepthEnable": False, "DepthWriteMask": "zero"},
+        "NoCull": {"CullMode": "none", "FillMode": "wireframe"},
+    }
+    assert built.state_objects["NoCull"].kind == "RasterizerState"
+    values = [s.value for s in built.techniques[0].passes[0].states]
+    assert values == [
+        Reference("AlphaBlend", "BlendState"),
+        Reference("NoDepth", "DepthStencilState"),
+        Reference("NoCull", "RasterizerState"),
+    ]
+
+
+def test_d3d10_state_object_errors() -> None:
+    _, sink = model(
+        effect(
+            "RasterizerState R { CullMode = CCW; Wobble = 1; };",
+            "SetBlendState(R, float4(0, 0, 0, 0), 0xFFFFFFFF);\n"
+            "SetGeometryShader(CompileShader(gs_4_0, VS()));",
+        )
+    )
+    messages = [(d.severity, d.message) for d in sink.items]
+    assert messages[0][0] is Severity.ERROR
+    assert "RasterizerState state 'CullMode'" in messages[0][1]
+    assert "None, Front or Back" in messages[0][1]
+    assert messages[1] == (Severity.WARNING, "unknown RasterizerState state 'Wobble'")
+    assert messages[2][0] is Severity.ERROR and "not a BlendState" in messages[2][1]
+    assert messages[3] == (
+        Severity.ERROR,
+        "GeometryShader: only vertex and pixel shaders are supported",
+    )

@@ -94,6 +94,7 @@ def test_json_holds_the_same_model(capsys: pytest.CaptureFixture[str]) -> None:
         "statics",
         "textures",
         "samplers",
+        "state_objects",
         "techniques",
     ]
     parameters = {p["name"]: p for p in data["parameters"]}
@@ -188,7 +189,7 @@ def test_text_shows_typed_states_with_what_was_written(
     assert "      pixel shader: ps_2_0 PS(0.25)\n" in out
     assert "        CullMode = None  (D3DCULL; written 1)\n" in out
     assert "        ColorWriteEnable = Red | Green  (D3DCOLORWRITEENABLE)\n" in out
-    assert "        Sampler[0] = <S>  (sampler; written S)\n" in out
+    assert "        Sampler[0] = <S>  (sampler)\n" in out
     assert "      uses parameters: WVP, Offsets, Threshold\n" in out
 
 

@@ -371,6 +371,17 @@ def effect_lines(out: Preprocessed) -> dict[int, str]:
     return {o.line: text for text, o in pairs if Path(o.source.name).name == "Effect.fx"}
 
 
+def test_declare_texture_macro_pastes_names_and_register_numbers() -> None:
+    text = (
+        "#define DECLARE_TEXTURE(Name, index) texture2D Name; sampler Name##Sampler : "
+        "register(s##index) = sampler_state { Texture = (Name); };\n"
+        "DECLARE_TEXTURE(Bump, 3)\n"
+    )
+    assert lines(text)[1] == (
+        "texture2D Bump; sampler BumpSampler : register(s3) = sampler_state { Texture = (Bump); };"
+    )
+
+
 def test_course_header_opengl_profile(tmp_path: Path) -> None:
     out = course_effect(tmp_path)
     got = effect_lines(out)
@@ -411,12 +422,12 @@ def test_course_technique_maps_back_to_the_line_of_its_macro(tmp_path: Path) -> 
 
 
 def test_course_effect_parses_with_techniques_from_macros(tmp_path: Path) -> None:
+    from fxcompat.ast import Technique
     from fxcompat.parse import parse
 
     # The SM4 profile: the OpenGL one's two register clauses on one global are a parser matter.
     module = parse(course_effect(tmp_path, defines={"OPENGL": "0", "SM4": "1"}))
-    techniques = [d for d in module.decls if type(d).__name__ == "Technique"]
-    assert [t.name for t in techniques] == ["Textured"]  # type: ignore[attr-defined]
+    assert [d.name for d in module.decls if isinstance(d, Technique)] == ["Textured"]
 
 
 # --- conditionals ---

@@ -13,6 +13,7 @@ import time
 import tracemalloc
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
+from functools import partial
 from pathlib import Path
 
 import pytest
@@ -102,7 +103,7 @@ def test_bombs_do_not_blow_up_memory() -> None:
         "#define S(x) #x #x\n#define T(x) S(x)\n" + "T(" * 40 + "a" + ")" * 40 + "\n",
     ]
     for text in cases:
-        assert peak_bytes(lambda text=text: preprocess(SourceFile("m.fx", text))) < PEAK_BYTES
+        assert peak_bytes(partial(preprocess, SourceFile("m.fx", text))) < PEAK_BYTES
 
 
 def test_long_chains_of_macros_expand_without_recursion() -> None:

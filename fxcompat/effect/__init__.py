@@ -18,6 +18,7 @@ from fxcompat.effect.model import (
     RenderState,
     SamplerState,
     ShaderRef,
+    StateObject,
     StateValue,
     Technique,
 )
@@ -36,6 +37,7 @@ __all__ = [
     "RenderState",
     "SamplerState",
     "ShaderRef",
+    "StateObject",
     "StateSpec",
     "StateValue",
     "Technique",

@@ -31,19 +31,30 @@ from fxcompat.effect.model import (
     RenderState,
     SamplerState,
     ShaderRef,
+    StateObject,
     StateValue,
     Technique,
 )
 from fxcompat.effect.states import (
+    STATE_OBJECT_TYPES,
     StateSpec,
     ValueKind,
     filter_parts,
+    object_field,
     render_state,
     sampler_field,
 )
-from fxcompat.effect.values import BadValue, Refs, loose_value, state_value, value_text
+from fxcompat.effect.values import BadValue, Names, loose_value, state_value, value_text
 from fxcompat.typecheck import SymbolKind, TypedModule
-from fxcompat.types import STRING, Sampler, Texture, Type, component_count, parse_builtin
+from fxcompat.types import (
+    STRING,
+    Other,
+    Sampler,
+    Texture,
+    Type,
+    component_count,
+    parse_builtin,
+)
 
 _SHADER_STAGES = {"vertexshader": "vs", "pixelshader": "ps"}
 _STORAGE_CLASSES = ("uniform", "static", "extern", "shared", "volatile", "groupshared", "const")
@@ -52,15 +63,20 @@ _MODIFIERS = ("row_major", "column_major")
 
 def build(typed: TypedModule, sink: DiagnosticSink, name: str = "effect") -> EffectModel:
     """The EffectModel of `typed`; problems go to `sink` (the caller raises on errors)."""
-    refs = _refs(typed)
+    env: dict[str, Floats] = {}
+    names = Names(_kinds(typed), env)  # env fills in as constants are declared
     parameters: dict[str, Parameter] = {}
     statics: dict[str, Parameter] = {}
     samplers: dict[str, SamplerState] = {}
-    env: dict[str, Floats] = {}
+    objects: dict[str, StateObject] = {}
     for decl_name, decl in typed.global_decls.items():
         symbol = typed.globals[decl_name]
+        kind = _object_kind(symbol.type)
+        if kind is not None:
+            objects[decl_name] = _state_object(decl, kind, names, sink)
+            continue
         if isinstance(decl.init, ast.SamplerStateBlock):
-            samplers[decl_name] = _sampler_state(decl.name, decl.init, refs, sink)
+            samplers[decl_name] = _sampler_state(decl.name, decl.init, names, sink)
         elif isinstance(symbol.type, Sampler):
             samplers[decl_name] = SamplerState(decl.name, None, {}, (), decl.span)
         parameter = _parameter(decl, symbol.type, env, sink)
@@ -68,13 +84,18 @@ def build(typed: TypedModule, sink: DiagnosticSink, name: str = "effect") -> Eff
         target[decl_name] = parameter
         _remember_constant(parameter, env)
     nodes = [t for t in typed.module.decls if isinstance(t, ast.Technique)]
-    techniques = tuple(_technique(typed, t, i, refs, sink) for i, t in enumerate(nodes))
+    techniques = tuple(_technique(typed, t, i, names, sink) for i, t in enumerate(nodes))
     if not techniques:
         sink.error(Code.UNKNOWN_ENTRY, "the effect declares no technique", typed.module.span)
-    return EffectModel(parameters, samplers, techniques, typed, name, statics)
+    return EffectModel(parameters, samplers, techniques, typed, name, statics, objects)
 
 
-def _refs(typed: TypedModule) -> dict[str, str]:
+def _object_kind(t: Type) -> str | None:
+    """'BlendState' etc. for a D3D10 state object's type, else None."""
+    return t.name if isinstance(t, Other) and t.name in STATE_OBJECT_TYPES else None
+
+
+def _kinds(typed: TypedModule) -> dict[str, str]:
     """What each global declares, for `<T>` / `(S)` and parameter-bound states."""
     kinds: dict[str, str] = {}
     for name, symbol in typed.globals.items():
@@ -84,6 +105,8 @@ def _refs(typed: TypedModule) -> dict[str, str]:
             kinds[name] = "texture"
         elif isinstance(symbol.type, Sampler):
             kinds[name] = "sampler"
+        elif (kind := _object_kind(symbol.type)) is not None:
+            kinds[name] = kind
         elif component_count(symbol.type):
             kinds[name] = "value"
     return kinds
@@ -141,9 +164,15 @@ def _remember_constant(parameter: Parameter, env: dict[str, Floats]) -> None:
 
 
 def _register_text(register: ast.Register | None) -> str | None:
+    """`register(vs, c4)`, `register(c0[2])` or `packoffset(c0.x)`, as written."""
     if register is None:
         return None
-    return f"{register.kind}({', '.join(register.args)})"
+    args = list(register.args)
+    if register.kind == "packoffset":
+        args = [".".join(args)]
+    if register.index is not None and args:
+        args[-1] += f"[{register.index}]"
+    return f"{register.kind}({', '.join(args)})"
 
 
 def annotations_of(
@@ -166,17 +195,17 @@ def annotations_of(
 
 
 def _typed_state(
-    node: ast.StateAssign, spec: StateSpec | None, what: str, refs: Refs, sink: DiagnosticSink
+    node: ast.StateAssign, spec: StateSpec | None, what: str, names: Names, sink: DiagnosticSink
 ) -> RenderState:
     """One assignment typed against `spec`; unknown states and bad values are reported."""
     text = value_text(node.value)
     if spec is None:
         sink.warn(Code.UNSUPPORTED, f"unknown {what} {node.name!r}", node.span)
-        value = loose_value(node.value, refs)
+        value = loose_value(node.value, names)
         return RenderState(node.name, node.index, value, text, None, node.span)
     index = _checked_index(node, spec, what, sink)
     try:
-        value = state_value(spec.type, node.value, refs)
+        value = state_value(spec.type, node.value, names)
     except BadValue as exc:
         detail = f" ({exc})" if str(exc) else ""
         message = (
@@ -207,10 +236,10 @@ def _checked_index(
 
 
 def _sampler_state(
-    name: str, block: ast.SamplerStateBlock, refs: Refs, sink: DiagnosticSink
+    name: str, block: ast.SamplerStateBlock, names: Names, sink: DiagnosticSink
 ) -> SamplerState:
     fields = tuple(
-        _typed_state(f, sampler_field(f.name), "sampler state", refs, sink) for f in block.states
+        _typed_state(f, sampler_field(f.name), "sampler state", names, sink) for f in block.states
     )
     texture: str | None = None
     states: dict[str, StateValue] = {}
@@ -227,27 +256,42 @@ def _sampler_state(
     return SamplerState(name, texture, states, fields, block.span, reduction)
 
 
+def _state_object(decl: ast.VarDecl, kind: str, names: Names, sink: DiagnosticSink) -> StateObject:
+    block = decl.init if isinstance(decl.init, ast.SamplerStateBlock) else None
+    what = f"{kind} state"
+    fields = tuple(
+        _typed_state(f, object_field(kind, f.name), what, names, sink)
+        for f in (block.states if block else ())
+    )
+    return StateObject(decl.name, kind, fields, decl.span)
+
+
 # ---- techniques ------------------------------------------------------------------------------
 
 
 def _technique(
-    typed: TypedModule, node: ast.Technique, index: int, refs: Refs, sink: DiagnosticSink
+    typed: TypedModule, node: ast.Technique, index: int, names: Names, sink: DiagnosticSink
 ) -> Technique:
-    passes = tuple(_pass(typed, p, i, refs, sink) for i, p in enumerate(node.passes))
+    passes = tuple(_pass(typed, p, i, names, sink) for i, p in enumerate(node.passes))
     name = node.name or f"Technique{index}"
     return Technique(name, passes, annotations_of(node.annotations, sink), node.span)
 
 
-def _pass(typed: TypedModule, node: ast.Pass, index: int, refs: Refs, sink: DiagnosticSink) -> Pass:
+def _pass(
+    typed: TypedModule, node: ast.Pass, index: int, names: Names, sink: DiagnosticSink
+) -> Pass:
     shaders: dict[str, ShaderRef | None] = {"vs": None, "ps": None}
     states = []
     for state in node.states:
         spec = render_state(state.name)
         if spec is None or spec.type.kind is not ValueKind.SHADER:
-            states.append(_typed_state(state, spec, "render state", refs, sink))
-        else:
+            states.append(_typed_state(state, spec, "render state", names, sink))
+        elif spec.name.lower() in _SHADER_STAGES:
             stage = _SHADER_STAGES[spec.name.lower()]
             shaders[stage] = _shader_state(typed, stage, spec, state, sink)
+        elif not isinstance(state.value, ast.NullValue):  # `SetGeometryShader(NULL)` is fine
+            message = f"{spec.name}: only vertex and pixel shaders are supported"
+            sink.error(Code.UNSUPPORTED, message, state.span)
     return Pass(
         node.name or f"P{index}",
         shaders["vs"],

@@ -42,8 +42,11 @@ class Color(NamedTuple):
 
     @classmethod
     def from_argb(cls, argb: int) -> Color:
-        """>>> Color.from_argb(0x80FF0000)
-        Color(r=1.0, g=0.0, b=0.0, a=0.5019607843137255)"""
+        """The colour of a D3DCOLOR, whose bytes are alpha, red, green, blue.
+
+        >>> Color.from_argb(0x80FF0000)
+        Color(r=1.0, g=0.0, b=0.0, a=0.5019607843137255)
+        """
         a, r, g, b = ((argb >> shift) & 0xFF for shift in (24, 16, 8, 0))
         return cls(r / 255.0, g / 255.0, b / 255.0, a / 255.0)
 
@@ -129,6 +132,16 @@ class SamplerState:
 
 
 @dataclass(frozen=True, slots=True)
+class StateObject:
+    # A D3D10 state object (`BlendState NoBlend { BlendEnable[0] = FALSE; };`): its name, type
+    # ('BlendState', 'DepthStencilState' or 'RasterizerState') and fields as written.
+    name: str
+    kind: str
+    fields: tuple[RenderState, ...]
+    span: Span
+
+
+@dataclass(frozen=True, slots=True)
 class ShaderRef:
     # `compile profile entry(args)`: stage 'vs' or 'ps'; args are compile-time constants.
     stage: str
@@ -166,13 +179,15 @@ class Technique:
 class EffectModel:
     # Everything the effect file declares: settable parameters (textures and samplers
     # included, as XNA lists them), every sampler with its state, techniques; `typed` is the
-    # checked module it came from; statics: `static` globals, shader-private but with values.
+    # checked module it came from; statics: `static` globals, shader-private but with values;
+    # state_objects: D3D10 BlendState / DepthStencilState / RasterizerState declarations.
     parameters: dict[str, Parameter]
     samplers: dict[str, SamplerState]
     techniques: tuple[Technique, ...]
     typed: Any = field(repr=False)
     name: str = "effect"
     statics: dict[str, Parameter] = field(default_factory=dict)
+    state_objects: dict[str, StateObject] = field(default_factory=dict)
 
     @property
     def textures(self) -> dict[str, Parameter]:

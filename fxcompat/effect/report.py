@@ -55,6 +55,10 @@ def describe(model: EffectModel, uses: Uses | None = None) -> dict[str, Any]:
         "statics": [_parameter(p) for p in model.statics.values()],
         "textures": [_texture(model, p) for p in model.textures.values()],
         "samplers": [_sampler(model, s) for s in model.samplers.values()],
+        "state_objects": [
+            {"name": o.name, "kind": o.kind, "fields": [_state(f) for f in o.fields]}
+            for o in model.state_objects.values()
+        ],
         "techniques": [
             {
                 "name": t.name,
@@ -198,6 +202,11 @@ def render_text(model: EffectModel, uses: Uses | None = None, source: str = "") 
     _section(lines, "static globals", [_parameter_lines(p) for p in model.statics.values()])
     _section(lines, "textures", [_texture_lines(model, p) for p in model.textures.values()])
     _section(lines, "samplers", [_sampler_lines(model, s) for s in model.samplers.values()])
+    objects = [
+        [f"  {o.kind} {o.name}", *(_state_line(f, "    ") for f in o.fields)]
+        for o in model.state_objects.values()
+    ]
+    _section(lines, "state objects", objects)
     lines.append(f"techniques ({len(model.techniques)})")
     for t in model.techniques:
         lines.append(f"  technique {t.name}")
@@ -208,8 +217,8 @@ def render_text(model: EffectModel, uses: Uses | None = None, source: str = "") 
 
 
 def _section(lines: list[str], title: str, entries: list[list[str]]) -> None:
-    if not entries and title == "static globals":
-        return
+    if not entries and title in ("static globals", "state objects"):
+        return  # sections most effects do not have
     lines.append(f"{title} ({len(entries)})")
     for entry in entries:
         lines += entry
@@ -291,9 +300,14 @@ def _state_line(s: RenderState, pad: str) -> str:
     shown = state_text(s.value, s.type)
     line = f"{pad}{s.name}{index} = {shown}"
     kind = s.type.name if s.type else "unknown state"
-    if s.text.replace(" ", "").lower() != shown.replace(" ", "").lower():
+    if _bare(s.text) != _bare(shown):
         return f"{line}  ({kind}; written {s.text})"
     return f"{line}  ({kind})"
+
+
+def _bare(text: str) -> str:
+    # Spelling aside, `(S)`, `<S>` and `s` say the same thing.
+    return "".join(c for c in text.lower() if c not in " <>()")
 
 
 def state_text(value: StateValue, t: ValueType | None = None) -> str:

@@ -33,6 +33,7 @@ class ValueKind(enum.Enum):
     TEXTURE = "texture"  # <T> or (T) naming a texture parameter, or NULL
     SAMPLER = "sampler"  # <S> or (S) naming a sampler, or NULL
     SHADER = "shader"  # compile profile entry(args), or NULL
+    OBJECT = "object"  # a D3D10 state object (BlendState ...) by name, or NULL
 
 
 def normalize(word: str) -> str:
@@ -91,6 +92,7 @@ _DESCRIPTIONS = {
     ValueKind.TEXTURE: "<TextureName>, (TextureName) or NULL",
     ValueKind.SAMPLER: "<SamplerName>, (SamplerName) or NULL",
     ValueKind.SHADER: "compile <profile> <entry>(...) or NULL",
+    ValueKind.OBJECT: "the name of a declared state object or NULL",
 }
 
 
@@ -190,6 +192,22 @@ TEXFILTER = _enum(
     "None=0 Point Linear Anisotropic PyramidalQuad=6 GaussianQuad ConvolutionMono",
 )
 LIGHTTYPE = _enum("D3DLIGHTTYPE", "Point=1 Spot Directional")
+
+# D3D10 state-object values; most enums equal the D3D9 ones once underscores are dropped
+# (SRC_ALPHA is SrcAlpha, LESS_EQUAL is LessEqual), these differ.
+BLEND10 = _enum(
+    "D3D10_BLEND",
+    "Zero=1 One SrcColor InvSrcColor SrcAlpha InvSrcAlpha DestAlpha InvDestAlpha DestColor "
+    "InvDestColor SrcAlphaSat BlendFactor=14 InvBlendFactor Src1Color InvSrc1Color Src1Alpha "
+    "InvSrc1Alpha",
+)
+DEPTHWRITEMASK = _enum("D3D10_DEPTH_WRITE_MASK", "Zero=0 All")
+CULL10 = _enum("D3D10_CULL_MODE", "None=1 Front Back")
+FILL10 = _enum("D3D10_FILL_MODE", "Wireframe=2 Solid")
+STATE_OBJECT_TYPES = ("BlendState", "DepthStencilState", "RasterizerState")
+BLEND_STATE, DEPTH_STENCIL_STATE, RASTERIZER_STATE = (
+    ValueType(ValueKind.OBJECT, name) for name in STATE_OBJECT_TYPES
+)
 
 
 # ---- D3D10 filters -------------------------------------------------------------------------
@@ -385,6 +403,11 @@ _PASS_ONLY = [
     *_specs("transform", MATRIX, "WorldTransform", range(256)),
     *_specs("transform", MATRIX, "TextureTransform", TEXTURE_STAGES),
     *_specs("shader", SHADER, "VertexShader PixelShader"),
+    # D3D10 passes: SetGeometryShader(...) and friends (parsed as `GeometryShader = ...`).
+    *_specs("shader", SHADER, "GeometryShader HullShader DomainShader ComputeShader"),
+    *_specs("state object", BLEND_STATE, "BlendState"),
+    *_specs("state object", DEPTH_STENCIL_STATE, "DepthStencilState"),
+    *_specs("state object", RASTERIZER_STATE, "RasterizerState"),
     *_specs(
         "shader constant",
         CONSTANT,
@@ -423,6 +446,50 @@ def render_state(name: str) -> StateSpec | None:
     """The pass state called `name` (any case; `MinFilter` etc. are per sampler stage)."""
     key = normalize(name)
     return RENDER_STATES.get(normalize(_ALIASES.get(key, key)))
+
+
+# The fields of D3D10 state objects (`BlendState B { BlendEnable[0] = TRUE; ... };`).
+_BLEND_FIELDS = [
+    *_specs("blend", BOOL, "AlphaToCoverageEnable"),
+    *_specs("blend", BOOL, "BlendEnable", range(8)),
+    *_specs("blend", BLEND10, "SrcBlend DestBlend SrcBlendAlpha DestBlendAlpha"),
+    *_specs("blend", BLENDOP, "BlendOp BlendOpAlpha"),
+    *_specs("blend", COLORWRITE, "RenderTargetWriteMask", range(8)),
+]
+_DEPTH_STENCIL_FIELDS = [
+    *_specs("depth stencil", BOOL, "DepthEnable StencilEnable"),
+    *_specs("depth stencil", DEPTHWRITEMASK, "DepthWriteMask"),
+    *_specs("depth stencil", CMPFUNC, "DepthFunc FrontFaceStencilFunc BackFaceStencilFunc"),
+    *_specs("depth stencil", DWORD, "StencilReadMask StencilWriteMask"),
+    *_specs(
+        "depth stencil",
+        STENCILOP,
+        "FrontFaceStencilFail FrontFaceStencilDepthFail FrontFaceStencilPass "
+        "BackFaceStencilFail BackFaceStencilDepthFail BackFaceStencilPass",
+    ),
+]
+_RASTERIZER_FIELDS = [
+    *_specs("rasterizer", FILL10, "FillMode"),
+    *_specs("rasterizer", CULL10, "CullMode"),
+    *_specs("rasterizer", DWORD, "DepthBias"),
+    *_specs("rasterizer", FLOAT, "DepthBiasClamp SlopeScaledDepthBias"),
+    *_specs(
+        "rasterizer",
+        BOOL,
+        "FrontCounterClockwise DepthClipEnable ScissorEnable MultisampleEnable "
+        "AntialiasedLineEnable",
+    ),
+]
+OBJECT_FIELDS = {
+    "BlendState": _table(_BLEND_FIELDS),
+    "DepthStencilState": _table(_DEPTH_STENCIL_FIELDS),
+    "RasterizerState": _table(_RASTERIZER_FIELDS),
+}
+
+
+def object_field(kind: str, name: str) -> StateSpec | None:
+    """The field `name` of a D3D10 state object of type `kind` ('BlendState' ...)."""
+    return OBJECT_FIELDS[kind].get(normalize(name))
 
 
 def sampler_field(name: str) -> StateSpec | None:

@@ -1,6 +1,6 @@
 """Typing the right-hand side of a state assignment against its `effect.states` value type.
 
-`state_value(t, expr, refs)` gives the typed `StateValue` or raises `BadValue` with the
+`state_value(t, expr, names)` gives the typed `StateValue` or raises `BadValue` with the
 diagnostic code to use; the builder adds the state's name and the allowed values to the
 message. Names are matched as D3D matches them: case-insensitively (`cullmode = none`), and
 enums also by their D3D number (`CullMode = 1`). A bare name that is not a value of the type
@@ -11,18 +11,25 @@ but names a numeric parameter binds the state to that parameter (D3D9's state ex
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
 from fxcompat import ast
 from fxcompat.diagnostics import Code
-from fxcompat.effect.constants import NotConstant, constant_array
+from fxcompat.effect.constants import Env, NotConstant, constant_array
 from fxcompat.effect.model import Color, Reference, StateValue
 from fxcompat.effect.states import ValueKind, ValueType
 
-# What each global name declares: 'texture', 'sampler' or 'value' (any other parameter).
-Refs = Mapping[str, str]
+
+@dataclass(frozen=True)
+class Names:
+    # kinds: what each global declares: 'texture', 'sampler', 'value' (any other parameter),
+    # or a D3D10 state object's type ('BlendState', ...); constants: the values of const and
+    # static globals, so `AlphaRef = REF;` reads REF's value.
+    kinds: Mapping[str, str]
+    constants: Env
 
 
 class BadValue(Exception):
@@ -33,22 +40,29 @@ class BadValue(Exception):
         self.code = code
 
 
-def state_value(t: ValueType, expr: Any, refs: Refs) -> StateValue:
+def state_value(t: ValueType, expr: Any, names: Names) -> StateValue:
     """The typed value of `expr` for a state of type `t`; raises BadValue if it does not fit."""
     if t.kind in (ValueKind.TEXTURE, ValueKind.SAMPLER):
-        return _binding(t.kind.value, expr, refs)
+        return _binding(t.kind.value, expr, names.kinds)
+    if t.kind is ValueKind.OBJECT:
+        return _binding(t.name, expr, names.kinds)
     try:
-        return _TYPERS[t.kind](t, expr)
+        return _TYPERS[t.kind](t, expr, names.constants)
     except (BadValue, NotConstant) as exc:
-        bound = _parameter(expr, refs)
+        bound = _parameter(expr, names.kinds)
         if bound is not None:
             return bound
         if isinstance(exc, BadValue):
             raise
+        name = _referenced_name(expr)
+        if name is not None and name in names.kinds:
+            raise BadValue(f"{name!r} is a {names.kinds[name]}") from None
+        if name is not None and name not in names.constants:
+            raise BadValue("undeclared identifier", Code.UNDECLARED) from None
         raise BadValue(str(exc)) from None
 
 
-def _parameter(expr: Any, refs: Refs) -> Reference | None:
+def _parameter(expr: Any, refs: Mapping[str, str]) -> Reference | None:
     name = _referenced_name(expr)
     if name is not None and refs.get(name) == "value":
         return Reference(name, "parameter")
@@ -63,8 +77,8 @@ def _referenced_name(expr: Any) -> str | None:
     return None
 
 
-def _binding(kind: str, expr: Any, refs: Refs) -> Reference | None:
-    """`<T>` / `(T)` naming a texture or sampler, or NULL."""
+def _binding(kind: str, expr: Any, refs: Mapping[str, str]) -> Reference | None:
+    """`<T>` / `(T)` naming a texture, sampler or state object of the `kind` wanted, or NULL."""
     if isinstance(expr, ast.NullValue):
         return None
     name = _referenced_name(expr)
@@ -77,41 +91,43 @@ def _binding(kind: str, expr: Any, refs: Refs) -> Reference | None:
     return Reference(name, kind)
 
 
-def _bool(t: ValueType, expr: Any) -> bool:
+def _bool(t: ValueType, expr: Any, env: Env) -> bool:
     if isinstance(expr, ast.Literal) and expr.value in (0, 1):
         return bool(expr.value)
     if isinstance(expr, ast.Name) and expr.ident.lower() in ("true", "false"):
         return expr.ident.lower() == "true"
+    if _number(expr, env) in (0.0, 1.0):  # a constant global or expression
+        return _number(expr, env) == 1.0
     raise BadValue()
 
 
-def _number(expr: Any) -> float:
-    values = constant_array(expr)
+def _number(expr: Any, env: Env) -> float:
+    values = constant_array(expr, env)
     if values.size != 1:
         raise BadValue(f"expected one number, not {values.size}")
     return float(values[0])
 
 
-def _integer(t: ValueType, expr: Any) -> int:
+def _integer(t: ValueType, expr: Any, env: Env) -> int:
     """A DWORD: a constant, or named values of the type OR'd together (`Texture | Complement`)."""
     if isinstance(expr, ast.BinaryOp) and expr.op == "|":
-        return _integer(t, expr.left) | _integer(t, expr.right)
+        return _integer(t, expr.left, env) | _integer(t, expr.right, env)
     if isinstance(expr, ast.Name) and t.names:
         entry = t.lookup(expr.ident)
         if entry is None or entry[1] is None:
             raise BadValue("undeclared identifier", Code.UNDECLARED)
         return entry[1]
-    value = _number(expr)
+    value = _number(expr, env)
     if not value.is_integer():
         raise BadValue("not an integer")
     return int(value)
 
 
-def _float(t: ValueType, expr: Any) -> float:
-    return _number(expr)
+def _float(t: ValueType, expr: Any, env: Env) -> float:
+    return _number(expr, env)
 
 
-def _enum(t: ValueType, expr: Any) -> str:
+def _enum(t: ValueType, expr: Any, env: Env) -> str:
     if isinstance(expr, ast.Name):
         entry = t.lookup(expr.ident)
         if entry is None:
@@ -119,16 +135,16 @@ def _enum(t: ValueType, expr: Any) -> str:
         return entry[0].lower()
     if isinstance(expr, ast.Literal) and expr.kind == "bool":
         raise BadValue()
-    number = _number(expr)
+    number = _number(expr, env)
     name = t.by_number(int(number)) if number.is_integer() else None
     if name is None:
         raise BadValue(f"not a {t.name} number")
     return name.lower()
 
 
-def _mask(t: ValueType, expr: Any) -> int:
+def _mask(t: ValueType, expr: Any, env: Env) -> int:
     if isinstance(expr, ast.BinaryOp) and expr.op == "|":
-        return _mask(t, expr.left) | _mask(t, expr.right)
+        return _mask(t, expr.left, env) | _mask(t, expr.right, env)
     if isinstance(expr, ast.Name):
         word = expr.ident.lower()
         if word in ("true", "false"):  # MonoGame's ColorWriteEnable = true / false
@@ -139,7 +155,7 @@ def _mask(t: ValueType, expr: Any) -> int:
         return entry[1]
     if isinstance(expr, ast.Literal) and expr.kind == "bool":
         return _all_bits(t) if expr.value else 0
-    return _integer(ValueType(ValueKind.INT, t.name), expr)
+    return _integer(ValueType(ValueKind.INT, t.name), expr, env)
 
 
 def _all_bits(t: ValueType) -> int:
@@ -149,8 +165,8 @@ def _all_bits(t: ValueType) -> int:
     return mask
 
 
-def _flags(t: ValueType, expr: Any) -> frozenset[str]:
-    mask = _mask(t, expr)
+def _flags(t: ValueType, expr: Any, env: Env) -> frozenset[str]:
+    mask = _mask(t, expr, env)
     bits = t.bits()
     known = _all_bits(t)
     if mask & ~known:
@@ -163,10 +179,10 @@ def _flags(t: ValueType, expr: Any) -> frozenset[str]:
     return frozenset(names.values())
 
 
-def _color(t: ValueType, expr: Any) -> Color:
+def _color(t: ValueType, expr: Any, env: Env) -> Color:
     if isinstance(expr, ast.Literal) and expr.kind == "int":
         return Color.from_argb(int(expr.value) & 0xFFFFFFFF)
-    values = constant_array(expr)
+    values = constant_array(expr, env)
     if values.size == 3:
         values = np.append(values, 1.0)
     if values.size != 4:
@@ -175,8 +191,8 @@ def _color(t: ValueType, expr: Any) -> Color:
     return Color(r, g, b, a)
 
 
-def _floats(t: ValueType, expr: Any) -> tuple[float, ...]:
-    values = constant_array(expr)
+def _floats(t: ValueType, expr: Any, env: Env) -> tuple[float, ...]:
+    values = constant_array(expr, env)
     wanted = {ValueKind.VECTOR: t.size, ValueKind.MATRIX: 16}.get(t.kind, values.size)
     if values.size == 1 and wanted > 1:
         values = np.full(wanted, values[0])
@@ -185,11 +201,11 @@ def _floats(t: ValueType, expr: Any) -> tuple[float, ...]:
     return tuple(float(v) for v in values)
 
 
-def _shader(t: ValueType, expr: Any) -> StateValue:
+def _shader(t: ValueType, expr: Any, env: Env) -> StateValue:
     raise BadValue("shaders are read by the builder")
 
 
-_TYPERS: dict[ValueKind, Callable[[ValueType, Any], StateValue]] = {
+_TYPERS: dict[ValueKind, Callable[[ValueType, Any, Env], StateValue]] = {
     ValueKind.BOOL: _bool,
     ValueKind.INT: _integer,
     ValueKind.FLOAT: _float,
@@ -203,8 +219,9 @@ _TYPERS: dict[ValueKind, Callable[[ValueType, Any], StateValue]] = {
 }
 
 
-def loose_value(expr: Any, refs: Refs) -> StateValue:
+def loose_value(expr: Any, names: Names) -> StateValue:
     """A best-effort value for a state fxcompat does not know (kept, with a warning)."""
+    refs = names.kinds
     if isinstance(expr, ast.Literal):
         return expr.value
     if isinstance(expr, ast.NullValue):
@@ -216,7 +233,7 @@ def loose_value(expr: Any, refs: Refs) -> StateValue:
             return Reference(name, "parameter" if kind == "value" else kind)
         return name.lower()
     try:
-        values = constant_array(expr).tolist()
+        values = constant_array(expr, names.constants).tolist()
     except NotConstant:
         return value_text(expr)
     return values[0] if len(values) == 1 else tuple(values)
