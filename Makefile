@@ -34,8 +34,10 @@ update-golden: setup
 bench: setup
 	@command -v spirv-cross >/dev/null || { if [ "$$(id -u)" = 0 ]; then SUDO=; else SUDO=sudo; fi; \
 		$$SUDO apt-get update -q && $$SUDO apt-get install -y -q spirv-cross; }
+	$(BIN)/python -m pip install -q -e '.[bench]'
 	$(BIN)/python bench/translate.py
 	$(BIN)/python bench/frontend.py
+	$(BIN)/python bench/preprocess.py
 
 fuzz: setup
 	$(BIN)/python -m tests.fuzzing --seed 1 --count 20000

@@ -4,8 +4,8 @@ Python), on the effects the project has.
 Inputs, found when it runs: every `.fx` and `.fxh` under `tests/corpus/`, `effects/*.fx`, and
 one generated MonoGame-style effect (a header with profile `#if`/`#elif`, `TECHNIQUE` and
 `DECLARE_TEXTURE` macros built with `##` and `\\` continuation, and an effect using them 32
-times), and six generated inputs near or past the bounds (a macro doubling 16 and 18 times
-(65,536 and 262,144 tokens), 10,000
+times), and six generated inputs near or past the bounds (a macro doubling 13 and 18 times
+(8,192 and 262,144 tokens), 10,000
 nested `#if 1`, 200 nested macro calls, an argument of 5,000 nested parentheses, a chain of
 3,000 macros). Both get the same predefined macros (`FXCOMPAT`, `OPENGL`, `GLSL`, `MGFX`, all 1) and
 resolve includes from the including file's directory, then, for a corpus file, from its
@@ -264,7 +264,7 @@ def hostile() -> dict[str, str]:
     """Generated inputs near or past the preprocessor's bounds, to see which one copes."""
     doubling = ["#define A0 x"] + [f"#define A{i} A{i - 1} A{i - 1}" for i in range(1, 19)]
     return {
-        "doubling-macro-16.fx": "\n".join([*doubling[:17], "A16;", ""]),
+        "doubling-macro-13.fx": "\n".join([*doubling[:14], "A13;", ""]),
         "doubling-macro-18.fx": "\n".join([*doubling, "A18;", ""]),
         "nested-if-10000.fx": "#if 1\n" * 10_000 + "x\n" + "#endif\n" * 10_000,
         "nested-calls-200.fx": "#define F(a) a\n" + "F(" * 200 + "1" + ")" * 200 + "\n",
