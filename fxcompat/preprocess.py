@@ -720,7 +720,7 @@ class _Run:
                 escaped = True
             elif os.path.isfile(real):
                 return display, real
-            else:
+            elif repr(base) not in looked:  # the file's folder may also be an include dir
                 looked.append(repr(base))
         if escaped:
             message = f"include path {name!r} leads outside the effect's directory and the"
