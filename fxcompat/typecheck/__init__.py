@@ -19,8 +19,8 @@ from fxcompat.typecheck.checker import (
     FunctionInfo,
     IntrinsicCall,
     UserCall,
-    matrix_elements,
 )
+from fxcompat.typecheck.rules import matrix_elements
 from fxcompat.typecheck.scope import Symbol, SymbolKind
 from fxcompat.types import Struct, Type
 

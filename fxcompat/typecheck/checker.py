@@ -9,16 +9,24 @@ and raised together; warnings such as X3206 travel with the result.
 from __future__ import annotations
 
 import dataclasses
-import re
 from dataclasses import dataclass
 from typing import Any
 
 from fxcompat import ast
 from fxcompat.diagnostics import Code, DiagnosticSink
-from fxcompat.source import Span
 from fxcompat.typecheck.calls import Match, NoMatch, match_intrinsic, rank_user_overloads
 from fxcompat.typecheck.convert import Loss, assign_conversion, unify
 from fxcompat.typecheck.intrinsics import INTRINSICS, UNSUPPORTED, Intrinsic
+from fxcompat.typecheck.rules import (
+    TEXTURE_METHODS,
+    always_returns,
+    component_total,
+    constant_index,
+    selected_size,
+    swizzle_type,
+    texture_coordinates,
+    vector_or_scalar,
+)
 from fxcompat.typecheck.scope import Scope, Symbol, SymbolKind
 from fxcompat.types import (
     BOOL,
@@ -41,8 +49,6 @@ from fxcompat.types import (
 )
 
 ERROR = Other("<error>")  # the type of an expression that already produced a diagnostic
-_SWIZZLE_SETS = ("xyzw", "rgba")
-_MATRIX_ELEMENT = re.compile(r"^(?:_m([0-3])([0-3]))+$|^(?:_([1-4])([1-4]))+$")
 _ARITHMETIC = {"+", "-", "*", "/", "%"}
 _COMPARISON = {"<", ">", "<=", ">=", "==", "!="}
 _LOGICAL = {"&&", "||"}
@@ -391,7 +397,7 @@ class Checker:
         inner = scope.child()
         cases = []
         for case in stmt.cases:
-            if case.value is not None and _constant_index(case.value) is None:
+            if case.value is not None and constant_index(case.value) is None:
                 self.sink.error(Code.TYPE_MISMATCH, "a case label must be an integer constant",
                                 case.value.span)  # fmt: skip
             self.switch_depth += 1
@@ -497,11 +503,12 @@ class Checker:
             self.sink.error(Code.TYPE_MISMATCH, f"'?:' cannot select between '{a}' and '{b}' "
                             f"with a '{ct}' condition", expr.span)  # fmt: skip
             return dataclasses.replace(expr, cond=cond, then=then, otherwise=otherwise), ERROR
-        size = max(_size(ct), _size(t))
+        size = max(selected_size(ct), selected_size(t))
         if size > 1 and isinstance(t, Scalar | Vector):
             t = Vector(t.kind, size)
-        cond = self.convert(cond, ct, _vector_or_scalar(Kind.BOOL, size if _size(ct) > 1 else 1),
-                            "'?:' condition")  # fmt: skip
+        cond_size = size if selected_size(ct) > 1 else 1
+        cond_type = vector_or_scalar(Kind.BOOL, cond_size)
+        cond = self.convert(cond, ct, cond_type, "'?:' condition")
         then = self.convert(then, a, t, "'?:'")
         otherwise = self.convert(otherwise, b, t, "'?:'")
         return dataclasses.replace(expr, cond=cond, then=then, otherwise=otherwise), t
@@ -520,9 +527,9 @@ class Checker:
             args.append(value)
             if at != ERROR and not is_numeric(at):
                 self.sink.error(Code.TYPE_MISMATCH, f"cannot build '{t}' from '{at}'", a.span)
-            total += _components(at)
+            total += component_total(at)
         new = dataclasses.replace(expr, args=tuple(args))
-        expected = _components(t)
+        expected = component_total(t)
         damaged = any(self.types.get(id(a)) == ERROR for a in args)  # reported already
         if t != ERROR and not damaged and total != expected and not (total == 1 and len(args) == 1):
             self.sink.error(
@@ -538,7 +545,7 @@ class Checker:
         new = dataclasses.replace(expr, operand=operand)
         if ERROR in (t, ot):
             return new, t
-        if isinstance(t, Struct) and is_numeric(ot) and _components(ot) == 1:
+        if isinstance(t, Struct) and is_numeric(ot) and component_total(ot) == 1:
             return new, t  # (Struct)0: every member set to the scalar
         if not (is_numeric(t) and is_numeric(ot)) and t != ot:
             self.sink.error(Code.TYPE_MISMATCH, f"cannot cast '{ot}' to '{t}'", expr.span)
@@ -555,7 +562,7 @@ class Checker:
                 self.sink.error(Code.UNDECLARED, f"'{t}' has no member {expr.name!r}", expr.span)
                 return new, ERROR
             return new, member.type
-        result = _swizzle_type(t, expr.name)
+        result = swizzle_type(t, expr.name)
         if result is None:
             self.sink.error(
                 Code.BAD_SWIZZLE, f"invalid subscript {expr.name!r} on '{t}'", expr.span
@@ -577,7 +584,7 @@ class Checker:
         if isinstance(t, Array):
             return new, t.element
         if isinstance(t, Matrix):
-            return new, _vector_or_scalar(t.kind, t.cols)
+            return new, vector_or_scalar(t.kind, t.cols)
         if isinstance(t, Vector):
             return new, Scalar(t.kind)
         if t != ERROR:
@@ -586,7 +593,7 @@ class Checker:
 
     def check_bounds(self, index: Any, t: Type) -> None:
         """A constant index outside the array, matrix or vector is an error, as in fxc."""
-        value = _constant_index(index)
+        value = constant_index(index)
         length = {Array: "length", Matrix: "rows", Vector: "size"}.get(type(t))
         if value is None or length is None:
             return
@@ -637,7 +644,7 @@ class Checker:
             self.sink.error(Code.UNSUPPORTED, f"method {expr.name!r} on '{t}' is not supported",
                             expr.span)  # fmt: skip
             return new, ERROR
-        coords = _texture_coordinates(t)
+        coords = texture_coordinates(t)
         params = [Sampler("STATE"), *(coords if p == "uv" else FLOAT for p in method)]
         if len(checked) != len(params):
             self.sink.error(Code.NO_MATCHING_OVERLOAD,
@@ -733,92 +740,3 @@ class Checker:
         if symbol is None or symbol.const or symbol.kind is SymbolKind.GLOBAL:
             what = "a uniform parameter" if symbol and symbol.kind is SymbolKind.GLOBAL else "this"
             self.sink.error(Code.NOT_LVALUE, f"cannot assign to {what} (not an l-value)", expr.span)
-
-
-# D3D10 texture methods: parameters after the SamplerState ('uv' = the texture's coordinates).
-TEXTURE_METHODS: dict[str, tuple[str, ...]] = {
-    "Sample": ("uv",),
-    "SampleLevel": ("uv", "lod"),
-    "SampleBias": ("uv", "bias"),
-    "SampleGrad": ("uv", "uv", "uv"),
-}
-
-
-def _texture_coordinates(t: Texture) -> Type:
-    size = {"1D": 1, "2D": 2, "3D": 3, "CUBE": 3}.get(t.dim, 2)
-    return Vector(Kind.FLOAT, size) if size > 1 else FLOAT
-
-
-def _constant_index(expr: Any) -> int | None:
-    """The value of an integer literal index, possibly negated; None when not constant."""
-    if isinstance(expr, ast.Literal) and expr.kind == "int":
-        return int(expr.value)
-    if isinstance(expr, ast.UnaryOp) and expr.op in "+-":
-        inner = _constant_index(expr.operand)
-        return None if inner is None else (-inner if expr.op == "-" else inner)
-    return None
-
-
-def always_returns(stmt: Any) -> bool:
-    """Whether every path through `stmt` ends in `return` (or `discard`), as fxc requires of a
-    function with a result; loops are not assumed to run."""
-    if isinstance(stmt, ast.Return | ast.Discard):
-        return True
-    if isinstance(stmt, ast.Block):
-        return any(always_returns(s) for s in stmt.stmts)
-    if isinstance(stmt, ast.If):
-        return (
-            stmt.otherwise is not None
-            and always_returns(stmt.then)
-            and always_returns(stmt.otherwise)
-        )
-    return False
-
-
-def _size(t: Type) -> int:
-    """Component count of a scalar or vector (matrices count as 1: they cannot be selected)."""
-    return t.size if isinstance(t, Vector) else 1
-
-
-def _components(t: Type) -> int:
-    from fxcompat.types import component_count
-
-    return component_count(t)
-
-
-def _vector_or_scalar(kind: Kind, size: int) -> Type:
-    return Vector(kind, size) if size > 1 else Scalar(kind)
-
-
-def _swizzle_type(t: Type, name: str) -> Type | None:
-    if isinstance(t, Matrix):
-        return _matrix_element_type(t, name)
-    if not isinstance(t, Scalar | Vector) or not 1 <= len(name) <= 4:
-        return None
-    size = t.size if isinstance(t, Vector) else 1
-    for letters in _SWIZZLE_SETS:
-        if all(c in letters[:size] for c in name):
-            return _vector_or_scalar(t.kind, len(name)) if len(name) > 1 else Scalar(t.kind)
-    return None
-
-
-def _matrix_element_type(t: Matrix, name: str) -> Type | None:
-    """Type of `._m01`/`._12` selections (one or more elements) on a matrix, or None."""
-    if not _MATRIX_ELEMENT.match(name):
-        return None
-    elements = matrix_elements(name)
-    if any(r >= t.rows or c >= t.cols for r, c in elements) or len(elements) > 4:
-        return None
-    return _vector_or_scalar(t.kind, len(elements))
-
-
-def matrix_elements(name: str) -> list[tuple[int, int]]:
-    """Zero-based (row, col) pairs of a matrix member name: '_m01' or '_12' sequences."""
-    zero = re.findall(r"_m([0-3])([0-3])", name)
-    if zero:
-        return [(int(r), int(c)) for r, c in zero]
-    return [(int(r) - 1, int(c) - 1) for r, c in re.findall(r"_([1-4])([1-4])", name)]
-
-
-def span_of(node: Any) -> Span:
-    return getattr(node, "span", ast.NO_SPAN)
