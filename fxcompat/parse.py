@@ -99,7 +99,10 @@ def _check_size(pre: Preprocessed) -> None:
             f"most {MAX_SOURCE_CHARS // 1024} KiB"
         )
         raise FxError.at(Code.SYNTAX, message, first)
-    depth = _bracket_depths(pre.text)
+    text = pre.text
+    if text.count("(") + text.count("[") + text.count("{") <= MAX_NESTING:
+        return  # too few brackets to nest that deep: skip the scan
+    depth = _bracket_depths(text)
     if depth.size and depth.max() > MAX_NESTING:
         offset = int(np.argmax(depth > MAX_NESTING))
         line = pre.text.count("\n", 0, offset) + 1
