@@ -255,6 +255,8 @@ def _postfix(e: Any) -> str:
         return f"({_expr(e.obj)})[{_expr(e.index)}]"
     if isinstance(e, ast.InitList):
         return "{" + ", ".join(_expr(i) for i in e.items) + "}"
+    if isinstance(e, ast.CompileShader):  # a shader variable's initializer
+        return _state_value(e)
     raise TypeError(f"cannot print expression {type(e).__name__}")
 
 

@@ -142,6 +142,8 @@ FLOAT = Scalar(Kind.FLOAT)
 
 # D3D10 state objects: declared with a `{ ... }` block, set by SetBlendState(...) in passes.
 STATE_OBJECTS = frozenset({"BlendState", "DepthStencilState", "RasterizerState"})
+# `VertexShader vs = compile vs_2_0 VS();`: a shader variable, named by passes.
+SHADER_VARIABLES = {"vertexshader": "VertexShader", "pixelshader": "PixelShader"}
 _NUMERIC_NAME = re.compile(r"^([a-z0-9]+?)([1-4])?(?:x([1-4]))?$")
 _SAMPLER_DIMS = {
     "sampler": "",
@@ -184,6 +186,8 @@ def parse_builtin(name: str, params: tuple[str | int, ...] = ()) -> Type | None:
         return VOID if name == "void" else STRING
     if name in STATE_OBJECTS:
         return Other(name)
+    if name.lower() in SHADER_VARIABLES:
+        return Other(SHADER_VARIABLES[name.lower()])
     match = _NUMERIC_NAME.match(name)
     if not match or match.group(1) not in _KIND_NAMES:
         return None

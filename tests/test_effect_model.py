@@ -681,3 +681,14 @@ def test_d3d10_state_object_errors() -> None:
         Severity.ERROR,
         "GeometryShader: only vertex and pixel shaders are supported",
     )
+
+
+def test_shader_variables_are_resolved_for_passes_and_are_not_parameters() -> None:
+    from fxcompat.compiler import compile_effect
+
+    path = Path(__file__).parent / "corpus" / "technique" / "shader-variables.fx"
+    model = compile_effect(path).model
+    assert list(model.parameters) == ["WVP"]
+    p0, p1 = model.techniques[0].passes
+    assert (p0.vertex.entry, p0.vertex.args) == ("VS", (1.0,))  # type: ignore[union-attr]
+    assert p0.pixel.args != p1.pixel.args  # Shaders[1] and Shaders[0]  # type: ignore[union-attr]

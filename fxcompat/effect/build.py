@@ -9,6 +9,8 @@ leaves its parameter without a default and says why in a warning.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from fxcompat import ast
@@ -47,7 +49,9 @@ from fxcompat.effect.states import (
 from fxcompat.effect.values import BadValue, Names, loose_value, state_value, value_text
 from fxcompat.typecheck import SymbolKind, TypedModule
 from fxcompat.types import (
+    SHADER_VARIABLES,
     STRING,
+    Array,
     Other,
     Sampler,
     Texture,
@@ -71,6 +75,8 @@ def build(typed: TypedModule, sink: DiagnosticSink, name: str = "effect") -> Eff
     objects: dict[str, StateObject] = {}
     for decl_name, decl in typed.global_decls.items():
         symbol = typed.globals[decl_name]
+        if _is_shader_variable(symbol.type):
+            continue  # a shader variable: passes name it, the application never sets it
         kind = _object_kind(symbol.type)
         if kind is not None:
             objects[decl_name] = _state_object(decl, kind, names, sink)
@@ -308,10 +314,32 @@ def _shader_state(
     """`VertexShader = compile vs_2_0 VS();` or `= NULL`; shader variables are not supported."""
     if isinstance(state.value, ast.CompileShader):
         return _shader(typed, stage, state.value, sink)
+    variable = _shader_variable(typed, state.value)
+    if variable is not None:
+        return _shader(typed, stage, variable, sink)
     if not isinstance(state.value, ast.NullValue):
         message = f"{spec.name} = {value_text(state.value)}: only `compile` or NULL is supported"
         sink.error(Code.UNSUPPORTED, message, state.span)
     return None
+
+
+def _is_shader_variable(t: Type) -> bool:
+    while isinstance(t, Array):
+        t = t.element
+    return isinstance(t, Other) and t.name in SHADER_VARIABLES.values()
+
+
+def _shader_variable(typed: TypedModule, value: Any) -> ast.CompileShader | None:
+    """The `compile` a pass names through a shader variable: `(vs)`, `<vs>` or `(shaders[1])`."""
+    index = None
+    if isinstance(value, ast.Index) and isinstance(value.index, ast.Literal):
+        value, index = value.obj, int(value.index.value)
+    name = value.ident if isinstance(value, ast.Name) else getattr(value, "name", None)
+    decl = typed.global_decls.get(name) if isinstance(name, str) else None
+    init = decl.init if decl is not None else None
+    if isinstance(init, ast.InitList) and index is not None and 0 <= index < len(init.items):
+        init = init.items[index]
+    return init if isinstance(init, ast.CompileShader) else None
 
 
 def _shader(

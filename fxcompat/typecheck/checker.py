@@ -76,6 +76,12 @@ class FunctionInfo:
     defaults: tuple[Any, ...] = ()
 
 
+def _is_shader_list(init: Any) -> bool:
+    return isinstance(init, ast.InitList) and all(
+        isinstance(i, ast.CompileShader) for i in init.items
+    )
+
+
 class Checker:
     """Walks a module once; see `check()` in the package for the entry point."""
 
@@ -202,6 +208,8 @@ class Checker:
         return checked
 
     def initializer(self, init: Any, t: Type) -> Any:
+        if isinstance(init, ast.CompileShader) or _is_shader_list(init):
+            return init  # a shader variable: the effect builder resolves it for passes
         if isinstance(init, ast.InitList):
             return self.init_list(init, t)
         value, vt = self.expr(init)

@@ -1,0 +1,22 @@
+#version 330 core
+
+uniform mat4 WVP;
+
+layout(location = 0) in vec4 a_POSITION0;
+
+#line 3 0
+vec4 VS(vec4 p, float s)
+{
+    return WVP * p * vec4(s);
+}
+
+void main()
+{
+    vec4 fx_arg0;
+    float fx_arg1;
+    fx_arg1 = 1.0;
+    fx_arg0 = a_POSITION0;
+    vec4 fx_result = VS(fx_arg0, fx_arg1);
+    vec4 fx_position = fx_result;
+    gl_Position = vec4(fx_position.x, -fx_position.y, 2.0 * fx_position.z - fx_position.w, fx_position.w);
+}
