@@ -147,3 +147,8 @@ def test_fixed_function_pixel_stage_keeps_a_flat_colour_flat(ctx: Any, tmp_path:
     p = compile_effect(path).translation.passes[0]
     assert "flat in vec4 v_COLOR0;" in p.fragment
     ctx.program(vertex_shader=p.vertex, fragment_shader=p.fragment).release()
+
+
+def test_template_dimensions_outside_one_to_four_are_x3047() -> None:
+    found = diagnostics_of("vector<float, 33> Direction;\nfloat f() { return Direction.x; }")
+    assert found[0] == ("X3047", "'float33': vector and matrix dimensions must be between 1 and 4")

@@ -131,6 +131,12 @@ class Checker:
 
     def resolve_type(self, spec: ast.TypeSpec) -> Type:
         builtin = parse_builtin(spec.name, spec.params)
+        sizes = [builtin.size] if isinstance(builtin, Vector) else []
+        sizes += [builtin.rows, builtin.cols] if isinstance(builtin, Matrix) else []
+        if any(not 1 <= n <= 4 for n in sizes):
+            message = f"'{builtin}': vector and matrix dimensions must be between 1 and 4"
+            self.sink.error(Code.BAD_DIMENSION, message, spec.span)
+            return ERROR
         if isinstance(builtin, Matrix) and 1 in (builtin.rows, builtin.cols):
             # GLSL has no 1xN matrices; HLSL code rarely needs them.
             self.sink.error(Code.UNSUPPORTED, f"'{builtin}' matrices are not supported yet",
