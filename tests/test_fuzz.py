@@ -152,3 +152,8 @@ def test_fixed_function_pixel_stage_keeps_a_flat_colour_flat(ctx: Any, tmp_path:
 def test_template_dimensions_outside_one_to_four_are_x3047() -> None:
     found = diagnostics_of("vector<float, 33> Direction;\nfloat f() { return Direction.x; }")
     assert found[0] == ("X3047", "'float33': vector and matrix dimensions must be between 1 and 4")
+
+
+def test_a_texture_used_as_a_value_is_an_error() -> None:
+    found = diagnostics_of("texture2D Mask;\nfloat4 f() { Mask; return 1; }")
+    assert found == [("X3017", "texture 'Mask' can only be read through a sampler")]

@@ -99,6 +99,7 @@ class Checker:
         self.function_of_decl: dict[int, FunctionInfo] = {}
         self.current: FunctionInfo | None = None
         self.scope = self.globals  # where names resolve now; statements move it
+        self.texture_allowed = False  # set while checking the object of `T.Sample(...)`
         self.loop_depth = 0  # loops (and switches, for break) around the current statement
         self.switch_depth = 0
         self.call_edges: dict[int, set[int]] = {}  # caller id -> callee ids, for recursion
@@ -447,6 +448,10 @@ class Checker:
             self.sink.error(Code.UNDECLARED, f"undeclared identifier {expr.ident!r}", expr.span)
             return expr, ERROR
         self.symbols[id(expr)] = symbol
+        if isinstance(symbol.type, Texture) and not self.texture_allowed:
+            message = f"texture {expr.ident!r} can only be read through a sampler"
+            self.sink.error(Code.TYPE_MISMATCH, message, expr.span)
+            return expr, ERROR
         return expr, symbol.type
 
     def expr_UnaryOp(self, expr: ast.UnaryOp) -> tuple[Any, Type]:
@@ -648,7 +653,11 @@ class Checker:
 
     def expr_MethodCall(self, expr: ast.MethodCall) -> tuple[Any, Type]:
         """D3D10 texture methods: T.Sample(S, uv), SampleLevel, SampleBias, SampleGrad."""
-        obj, t = self.expr(expr.obj)
+        self.texture_allowed = True  # the one place a texture is an expression
+        try:
+            obj, t = self.expr(expr.obj)
+        finally:
+            self.texture_allowed = False
         checked = [self.expr(a) for a in expr.args]
         new = dataclasses.replace(expr, obj=obj, args=tuple(a for a, _ in checked))
         if t == ERROR or ERROR in (at for _, at in checked):
