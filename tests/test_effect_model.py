@@ -490,10 +490,10 @@ def test_array_of_structs_default() -> None:
 
 
 def test_a_default_that_is_not_constant_is_a_warning() -> None:
-    built, sink = model(effect("float A; float B = A * 2; float3 C = {1, 2};"))
+    # (A list with too few values, `float3 C = {1, 2};`, is already the checker's X3017.)
+    built, sink = model(effect("float A; float B = A * 2;"))
     messages = [d.message for d in sink.items]
     assert messages[0] == "default of 'B' is not constant: 'A' is not a constant"
-    assert messages[1].startswith("default of 'C' is not constant: a float3 needs 3 values")
     assert built.parameters["B"].default is None
 
 

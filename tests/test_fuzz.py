@@ -157,3 +157,13 @@ def test_template_dimensions_outside_one_to_four_are_x3047() -> None:
 def test_a_texture_used_as_a_value_is_an_error() -> None:
     found = diagnostics_of("texture2D Mask;\nfloat4 f() { Mask; return 1; }")
     assert found == [("X3017", "texture 'Mask' can only be read through a sampler")]
+
+
+def test_initializer_lists_must_fill_the_type_exactly() -> None:
+    found = diagnostics_of("static const float3 ramp[4] = { {0, 0, 0}, {1, 1, 1} };")
+    assert found == [("X3017", "the initializer gives 6 values, 'float3[4]' needs 12")]
+
+
+def test_assigning_to_a_swizzle_that_repeats_a_component_is_an_error() -> None:
+    found = diagnostics_of("float4 f() { float4 c = 0; c.aa = 1.0; return c; }")
+    assert found == [("X3025", "cannot assign to swizzle 'aa': it names a component twice")]

@@ -76,6 +76,24 @@ class FunctionInfo:
     defaults: tuple[Any, ...] = ()
 
 
+def _leaves(init: ast.InitList) -> list[Any]:
+    out: list[Any] = []
+    for item in init.items:
+        out += _leaves(item) if isinstance(item, ast.InitList) else [item]
+    return out
+
+
+def _repeated_swizzle(expr: Any, types: dict[int, Type]) -> str | None:
+    """The first swizzle on the way to an assignment target that repeats a component."""
+    while isinstance(expr, ast.Member | ast.Index):
+        owner = types.get(id(expr.obj))
+        if isinstance(expr, ast.Member) and isinstance(owner, Scalar | Vector):
+            if len(set(expr.name)) != len(expr.name):
+                return expr.name
+        expr = expr.obj
+    return None
+
+
 def _is_shader_list(init: Any) -> bool:
     return isinstance(init, ast.InitList) and all(
         isinstance(i, ast.CompileShader) for i in init.items
@@ -218,7 +236,9 @@ class Checker:
         if isinstance(init, ast.CompileShader) or _is_shader_list(init):
             return init  # a shader variable: the effect builder resolves it for passes
         if isinstance(init, ast.InitList):
-            return self.init_list(init, t)
+            checked = self.init_list(init, t)
+            self.check_list_size(checked, t)
+            return checked
         value, vt = self.expr(init)
         return self.convert(value, vt, t, "initialization")
 
@@ -233,6 +253,15 @@ class Checker:
             if not is_numeric(vt) and vt != ERROR:
                 self.sink.error(Code.TYPE_MISMATCH, f"cannot initialize from '{vt}'", item.span)
         return self.typed(dataclasses.replace(init, items=tuple(items)), t)  # type: ignore[no-any-return]
+
+    def check_list_size(self, init: ast.InitList, t: Type) -> None:
+        """A `{...}` list must give exactly the components of `t`, as fxc requires."""
+        given = sum(component_total(self.types.get(id(leaf), ERROR)) for leaf in _leaves(init))
+        damaged = any(self.types.get(id(leaf)) == ERROR for leaf in _leaves(init))
+        needed = component_total(t)
+        if t != ERROR and not damaged and given != needed:
+            message = f"the initializer gives {given} values, '{t}' needs {needed}"
+            self.sink.error(Code.TYPE_MISMATCH, message, init.span)
 
     # ---- functions
 
@@ -763,3 +792,8 @@ class Checker:
         if symbol is None or symbol.const or symbol.kind is SymbolKind.GLOBAL:
             what = "a uniform parameter" if symbol and symbol.kind is SymbolKind.GLOBAL else "this"
             self.sink.error(Code.NOT_LVALUE, f"cannot assign to {what} (not an l-value)", expr.span)
+            return
+        repeated = _repeated_swizzle(expr, self.types)
+        if repeated is not None:
+            message = f"cannot assign to swizzle {repeated!r}: it names a component twice"
+            self.sink.error(Code.NOT_LVALUE, message, expr.span)
