@@ -27,6 +27,7 @@ from fxcompat.effect import build  # noqa: E402
 from fxcompat.parse import parse  # noqa: E402
 from fxcompat.preprocess import preprocess  # noqa: E402
 from fxcompat.typecheck import check  # noqa: E402
+from tests.corpus_layout import area_of, valid_cases  # noqa: E402
 
 REPEATS = 30
 
@@ -50,14 +51,10 @@ def front_end(path: Path) -> Callable[[], object]:
 
 
 def largest_corpus_file() -> Path:
-    cases = [p for p in (ROOT / "tests" / "corpus").glob("**/*.fx") if ".invalid." not in p.name]
-    corpus = ROOT / "tests" / "corpus"
-
     def expanded(p: Path) -> int:
-        area = corpus / p.relative_to(corpus).parts[0]
-        return len(preprocess(p, include_dirs=[area]).text)
+        return len(preprocess(p, include_dirs=[area_of(p)]).text)
 
-    return max(cases, key=expanded)
+    return max(valid_cases(), key=expanded)
 
 
 def plain_hlsl(text: str) -> str:

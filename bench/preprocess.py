@@ -44,6 +44,7 @@ sys.path.insert(0, str(ROOT))
 
 from fxcompat.diagnostics import FxError  # noqa: E402
 from fxcompat.preprocess import PREDEFINED, preprocess  # noqa: E402
+from tests.corpus_layout import CORPUS, area_of  # noqa: E402
 
 try:
     import pcpp  # type: ignore[import-untyped,import-not-found,unused-ignore]
@@ -166,8 +167,7 @@ def deadline(seconds: float) -> Iterator[None]:
 
 def include_dirs(path: Path) -> list[Path]:
     """The corpus convention: a corpus file may include from its category folder."""
-    corpus = ROOT / "tests" / "corpus"
-    return [corpus / path.relative_to(corpus).parts[0]] if corpus in path.parents else []
+    return [area_of(path)] if CORPUS in path.parents else []
 
 
 def run_ours(path: Path) -> tuple[str | None, str | None]:
@@ -277,7 +277,7 @@ def hostile() -> dict[str, str]:
 
 def inputs(scratch: Path) -> list[Path]:
     corpus = sorted(
-        p for p in (ROOT / "tests" / "corpus").rglob("*") if p.suffix in (".fx", ".fxh")
+        p for p in CORPUS.rglob("*") if p.suffix in (".fx", ".fxh")
     )
     effects = sorted((ROOT / "effects").glob("*.fx"))
     (scratch / "Macros.fxh").write_text(MONOGAME_HEADER)

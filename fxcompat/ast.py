@@ -542,6 +542,14 @@ class NodeVisitor:
         return None
 
 
+def init_list_leaves(init: InitList) -> list[Any]:
+    """The values of a `{...}` list with nested lists flattened, in order (as HLSL reads them)."""
+    out: list[Any] = []
+    for item in init.items:
+        out += init_list_leaves(item) if isinstance(item, InitList) else [item]
+    return out
+
+
 def walk(node: Any) -> list[Any]:
     """`node` and every node below it, depth first, in source order."""
     out = [node]

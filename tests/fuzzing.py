@@ -18,8 +18,8 @@ from typing import Any
 
 from fxcompat.compiler import compile_effect
 from fxcompat.diagnostics import FxError
+from tests.corpus_layout import ROOT, area_of, valid_cases
 
-ROOT = Path(__file__).resolve().parent.parent
 TOKEN = re.compile(r"\w+|[^\w\s]|\s+")
 
 
@@ -92,20 +92,9 @@ def _check_driver(ctx: Any, compiled: Any, text: str, result: FuzzResult) -> Non
             result.driver_rejects.append(f"{exc}\n{text}")
 
 
-def corpus_cases() -> list[Path]:
-    """Every valid corpus effect (the fuzzing seeds), sorted."""
-    corpus = ROOT / "tests" / "corpus"
-    return sorted(p for p in corpus.glob("**/*.fx") if ".invalid." not in p.name)
-
-
-def area_of(path: Path) -> Path:
-    corpus = ROOT / "tests" / "corpus"
-    return corpus / path.relative_to(corpus).parts[0] if corpus in path.parents else path.parent
-
-
 def fuzz_corpus(total: int, seed: int, ctx: Any = None) -> FuzzResult:
     """About `total` mutants spread evenly over the corpus cases and NormalMap.fx."""
-    cases = [ROOT / "effects" / "NormalMap.fx", *corpus_cases()]
+    cases = [ROOT / "effects" / "NormalMap.fx", *valid_cases()]
     per_case = max(1, total // len(cases))
     merged = FuzzResult()
     for index, case in enumerate(cases):

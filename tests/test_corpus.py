@@ -24,10 +24,10 @@ import pytest
 import fxcompat
 from fxcompat.diagnostics import FxError
 from tests.conftest import EXPECTED, ROOT, glslang_validate
+from tests.corpus_layout import CORPUS
 
 Golden = Callable[[str, str], None]
 
-CORPUS = Path(__file__).resolve().parent / "corpus"
 GLSL_EXPECTED = EXPECTED / "glsl330" / "corpus"
 CASES = sorted(path.relative_to(CORPUS).as_posix() for path in CORPUS.rglob("*.fx"))
 TECHNIQUE_RE = re.compile(r"\btechnique(10|11)?\b", re.IGNORECASE)

@@ -11,20 +11,14 @@ from fxcompat.parse import parse
 from fxcompat.preprocess import preprocess
 from fxcompat.printer import to_source
 from fxcompat.source import SourceFile
-from tests.conftest import ROOT
+from tests.corpus_layout import ROOT, area_of, valid_cases
 
-CASES = sorted(
-    p
-    for p in [*ROOT.glob("effects/*.fx"), *ROOT.glob("tests/corpus/**/*.fx")]
-    if ".invalid." not in p.name
-)
+CASES = [*sorted(ROOT.glob("effects/*.fx")), *valid_cases()]
 
 
 @pytest.mark.parametrize("path", CASES, ids=lambda p: str(p.relative_to(ROOT)))
 def test_parse_print_parse_gives_the_same_tree(path: Path) -> None:
-    corpus = ROOT / "tests" / "corpus"
-    area = corpus / path.relative_to(corpus).parts[0] if corpus in path.parents else path.parent
-    first = parse(preprocess(path, include_dirs=[area]))
+    first = parse(preprocess(path, include_dirs=[area_of(path)]))
     printed = to_source(first)
     second = parse(preprocess(SourceFile(f"{path.name} (printed)", printed)))
     assert second == first, printed

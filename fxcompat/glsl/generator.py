@@ -139,7 +139,7 @@ class GLSL330:
         """An initializer; a `{...}` list becomes the GLSL constructor of `t`."""
         if not isinstance(init, ast.InitList):
             return self.wrap(init, PRECEDENCE["="])  # a comma expression keeps its parentheses
-        return self._construct(t, _leaves(init))
+        return self._construct(t, ast.init_list_leaves(init))
 
     def _construct(self, t: Type, queue: list[Any]) -> str:
         """GLSL for `t` from the front of `queue`, the flattened `{...}` leaves (consumed as
@@ -318,13 +318,6 @@ class GLSL330:
 
     def args(self, args: tuple[Any, ...]) -> str:
         return ", ".join(self.wrap(a, PRECEDENCE["="] + 1) for a in args)
-
-
-def _leaves(init: ast.InitList) -> list[Any]:
-    out: list[Any] = []
-    for item in init.items:
-        out += _leaves(item) if isinstance(item, ast.InitList) else [item]
-    return out
 
 
 def lower_node(node: Any, typed: TypedModule, naming: Naming) -> Any:

@@ -76,13 +76,6 @@ class FunctionInfo:
     defaults: tuple[Any, ...] = ()
 
 
-def _leaves(init: ast.InitList) -> list[Any]:
-    out: list[Any] = []
-    for item in init.items:
-        out += _leaves(item) if isinstance(item, ast.InitList) else [item]
-    return out
-
-
 def _repeated_swizzle(expr: Any, types: dict[int, Type]) -> str | None:
     """The first swizzle on the way to an assignment target that repeats a component."""
     while isinstance(expr, ast.Member | ast.Index):
@@ -256,8 +249,10 @@ class Checker:
 
     def check_list_size(self, init: ast.InitList, t: Type) -> None:
         """A `{...}` list must give exactly the components of `t`, as fxc requires."""
-        given = sum(component_total(self.types.get(id(leaf), ERROR)) for leaf in _leaves(init))
-        damaged = any(self.types.get(id(leaf)) == ERROR for leaf in _leaves(init))
+        given = sum(
+            component_total(self.types.get(id(leaf), ERROR)) for leaf in ast.init_list_leaves(init)
+        )
+        damaged = any(self.types.get(id(leaf)) == ERROR for leaf in ast.init_list_leaves(init))
         needed = component_total(t)
         if t != ERROR and not damaged and given != needed:
             message = f"the initializer gives {given} values, '{t}' needs {needed}"
