@@ -276,9 +276,7 @@ def hostile() -> dict[str, str]:
 
 
 def inputs(scratch: Path) -> list[Path]:
-    corpus = sorted(
-        p for p in CORPUS.rglob("*") if p.suffix in (".fx", ".fxh")
-    )
+    corpus = sorted(p for p in CORPUS.rglob("*") if p.suffix in (".fx", ".fxh"))
     effects = sorted((ROOT / "effects").glob("*.fx"))
     (scratch / "Macros.fxh").write_text(MONOGAME_HEADER)
     generated = [scratch / "monogame-style.fx"]
