@@ -1,26 +1,29 @@
 """Parsing: preprocessed effect text -> `ast.Module`, with spans in the original files.
 
-Owns the lark parser (LALR over `grammar/fx.lark`), the lexer hook that tells type names from
-other identifiers (HLSL's `(VSOut)0` cast needs it, as C's does), the transformer that builds
-`ast` nodes, and the mapping of lark's syntax errors to fxc-style `X3000` diagnostics.
+Owns the lark parser (LALR over `grammar/fx.lark`, compiled by lark_cython where installed),
+the builder (`ToAst`) that makes `ast` nodes as the parser reduces, with each rule's extent as
+its span, syntax-error recovery, and the mapping of lark's errors to fxc-style `X3000`
+diagnostics. A cast `(VSOut)0` parses as `paren_cast`; the checker decides it is a type.
 """
 
 from __future__ import annotations
 
 import functools
 import re
-from typing import TYPE_CHECKING, Any
+import threading
+from collections.abc import Callable
+from typing import TYPE_CHECKING, Any, TypeGuard
 
 import numpy as np
 import numpy.typing as npt
-from lark import Lark, Token, Transformer, Tree, v_args
+from lark import Lark, Token, Tree
 from lark.exceptions import (
     UnexpectedCharacters,
     UnexpectedEOF,
     UnexpectedInput,
     UnexpectedToken,
-    VisitError,
 )
+from lark.grammar import Rule, Terminal
 
 from fxcompat import ast
 from fxcompat.diagnostics import Code, FxError
@@ -29,9 +32,18 @@ if TYPE_CHECKING:
     from fxcompat.preprocess import Preprocessed
 from fxcompat.source import LineMap, Span
 
-_DECLARED_TYPE = re.compile(
-    r"\bstruct\s+([A-Za-z_]\w*)|\btypedef\b[^;]*?\b([A-Za-z_]\w*)\s*(?:\[[^;]*\])?\s*;"
-)
+try:
+    import lark_cython as _LARK_CYTHON
+except ImportError:  # pure-Python lark gives the same trees, slower
+    _LARK_CYTHON = None
+
+# What a token may be: lark's (a str) or lark_cython's (not a str, but str() gives its text).
+TOKEN_TYPES: tuple[type, ...] = (Token,) if _LARK_CYTHON is None else (Token, _LARK_CYTHON.Token)
+
+
+def _is_token(item: Any) -> TypeGuard[Token]:
+    return isinstance(item, TOKEN_TYPES)
+
 
 # Friendlier words for the terminals lark reports as expected.
 _TERMINAL_WORDS = {
@@ -49,18 +61,38 @@ _TERMINAL_WORDS = {
 }
 
 
-@functools.cache
-def _parser() -> Lark:
-    return Lark.open_from_package(
+def _open(cls: type[Lark], compiled: bool, **options: Any) -> Lark:
+    # lark_cython: lark's own lexer and LALR loop, compiled, a third faster; same results.
+    plugins = _LARK_CYTHON.plugins if compiled and _LARK_CYTHON is not None else {}
+    return cls.open_from_package(
         "fxcompat",
         "fx.lark",
         ("grammar",),
         parser="lalr",
         lexer="contextual",
-        propagate_positions=True,
         maybe_placeholders=True,
         cache=True,
+        _plugins=plugins,
+        **options,
     )
+
+
+@functools.cache
+def _parser(compiled: bool = True) -> _BuildingLark:
+    """The parser that builds the Module while it parses (no lark Tree in between)."""
+    builder = ToAst()
+    parser = _open(_BuildingLark, compiled, transformer=builder)
+    assert isinstance(parser, _BuildingLark)
+    parser.builder = builder
+    return parser
+
+
+@functools.cache
+def _trial_parser() -> Lark:
+    """A pure-Python, tree-building parser for what follows a syntax error: it gives the
+    full exception (what was expected: lark_cython cannot say) and runs recovery's trial
+    parses, which only ask how far a text parses."""
+    return _open(Lark, compiled=False)
 
 
 MAX_SOURCE_CHARS = 1 << 20  # course effects are tens of KB; a bigger input is a mistake
@@ -75,18 +107,19 @@ def parse(pre: Preprocessed) -> ast.Module:
     After a syntax error the parser recovers where it can (a missing ';' is assumed, or the
     rest of the statement skipped) and goes on, so one run reports up to MAX_SYNTAX_ERRORS.
     """
+    return _parse_with(_parser(), pre)
+
+
+def _parse_with(parser: _BuildingLark, pre: Preprocessed) -> ast.Module:
     _check_size(pre)
-    tree, errors = _parse_recovering(pre)
+    with parser.lock:  # the builder holds this parse's line map
+        parser.builder.line_map = pre.line_map
+        try:
+            module, errors = _parse_recovering(parser, pre)
+        except RecursionError:
+            raise _too_deep(pre) from None
     if errors:
         raise FxError(d for e in errors for d in e.diagnostics)
-    try:
-        module = ToAst(pre.line_map).transform(tree)
-    except VisitError as exc:  # lark wraps what a transformer method raises
-        if isinstance(exc.orig_exc, FxError):
-            raise exc.orig_exc from None
-        raise
-    except RecursionError:
-        raise _too_deep(pre) from None
     assert isinstance(module, ast.Module)
     return module
 
@@ -127,19 +160,33 @@ def _too_deep(pre: Preprocessed) -> FxError:
                       pre.line_map.span(1, 1))  # fmt: skip
 
 
-def _parse_recovering(pre: Preprocessed) -> tuple[Any, list[FxError]]:
-    parser = _parser()
+def _parse_recovering(parser: Lark, pre: Preprocessed) -> tuple[Any, list[FxError]]:
     text: str | None = pre.text
     errors: list[FxError] = []
     budget = [MAX_RECOVERY_PARSES]
     while text is not None:
         try:
-            return parser.parse(text), errors
-        except UnexpectedInput as exc:
+            return _unboxed(parser.parse(text)), errors
+        except UnexpectedInput:
+            exc = _trial_error(text)
             errors.append(_syntax_error(exc, pre))
             more = len(errors) < MAX_SYNTAX_ERRORS
-            text = _recovered(parser, text, exc, budget) if more else None
+            text = _recovered(_trial_parser(), text, exc, budget) if more else None
+        except FxError as exc:  # a builder's error (a bad literal) after recovered syntax errors
+            if not errors:
+                raise
+            errors.append(exc)
+            text = None
     return None, errors
+
+
+def _trial_error(text: str) -> UnexpectedInput:
+    """The syntax error of `text`, as the pure-Python parser reports it."""
+    try:
+        _trial_parser().parse(text)
+    except UnexpectedInput as exc:
+        return exc
+    raise AssertionError("the two parsers disagree on whether the text parses")
 
 
 def _recovered(parser: Lark, text: str, exc: UnexpectedInput, budget: list[int]) -> str | None:
@@ -244,7 +291,7 @@ def _describe(exc: UnexpectedInput) -> str:
 
 
 def _tokens(items: tuple[Any, ...], *types: str) -> tuple[str, ...]:
-    return tuple(str(t) for t in items if isinstance(t, Token) and t.type in types)
+    return tuple(str(t) for t in items if _is_token(t) and t.type in types)
 
 
 def _nodes(items: tuple[Any, ...], cls: type) -> tuple[Any, ...]:
@@ -256,16 +303,18 @@ def _first(items: tuple[Any, ...], cls: type) -> Any:
     return found[0] if found else None
 
 
-@v_args(meta=True)
-class ToAst(Transformer[Token, Any]):
-    """Builds ast nodes from the lark tree; one method per grammar rule or alias."""
+class ToAst:
+    """Builds ast nodes as the parser reduces; one method per grammar rule or alias.
 
-    def __init__(self, line_map: LineMap):
-        super().__init__()
-        self.line_map = line_map
+    Each method gets the rule's extent (`meta`, a `_Reduced`) and its kept children, already
+    built. `line_map` maps the parsed text back to the original files; `parse` sets it.
+    """
+
+    def __init__(self) -> None:
+        self.line_map = LineMap(())
 
     def _span(self, meta: Any) -> Span:
-        if getattr(meta, "empty", True):
+        if not meta.line:  # the rule consumed no text
             return ast.NO_SPAN
         return self.line_map.span(meta.line, meta.column, meta.end_line, meta.end_column)
 
@@ -277,7 +326,7 @@ class ToAst(Transformer[Token, Any]):
     # ---- module and declarations
 
     def start(self, meta: Any, items: list[Any]) -> ast.Module:
-        decls = tuple(i for i in items if i is not None and not isinstance(i, Token))
+        decls = tuple(i for i in items if i is not None and not _is_token(i))
         return ast.Module(decls, span=self._span(meta))
 
     def struct_decl(self, meta: Any, items: list[Any]) -> ast.StructDecl:
@@ -286,7 +335,9 @@ class ToAst(Transformer[Token, Any]):
 
     def struct_field(self, meta: Any, items: list[Any]) -> ast.StructField:
         modifiers, type_, name, dims, semantic = items
-        return ast.StructField(modifiers, type_, str(name), dims, semantic, span=self._span(meta))
+        return ast.StructField(
+            modifiers or (), type_, str(name), dims or (), semantic, span=self._span(meta)
+        )
 
     def interp_modifiers(self, meta: Any, items: list[Any]) -> tuple[str, ...]:
         return tuple(str(t) for t in items)
@@ -296,19 +347,21 @@ class ToAst(Transformer[Token, Any]):
 
     def typedef_decl(self, meta: Any, items: list[Any]) -> ast.TypedefDecl:
         modifiers, type_, name, dims = items
-        type_ = ast.TypeSpec(type_.name, type_.params, modifiers, span=type_.span)
-        return ast.TypedefDecl(type_, str(name), dims, span=self._span(meta))
+        type_ = ast.TypeSpec(type_.name, type_.params, modifiers or (), span=type_.span)
+        return ast.TypedefDecl(type_, str(name), dims or (), span=self._span(meta))
 
     def global_decl(self, meta: Any, items: list[Any]) -> ast.DeclStmt:
         storage = _tokens(tuple(items), "STORAGE_CLASS", "TYPE_MODIFIER")
         type_ = _first(tuple(items), ast.TypeSpec)
-        decls = tuple(d(storage, type_) for d in items if callable(d) and not isinstance(d, Token))
+        declarators = [d for d in items if callable(d) and not _is_token(d)]
+        decls = tuple(d(storage, type_) for d in declarators)
         return ast.DeclStmt(decls, span=self._span(meta))
 
     local_decl = global_decl
 
     def var_declarator(self, meta: Any, items: list[Any]) -> Any:
         name, dims, semantic, register, annotations, init = items
+        dims = dims or ()
         span = self._span(meta)
 
         def make(storage: tuple[str, ...], type_: ast.TypeSpec) -> ast.VarDecl:
@@ -354,8 +407,8 @@ class ToAst(Transformer[Token, Any]):
 
     def register(self, meta: Any, items: list[Any]) -> ast.Register:
         kind = str(items[0])
-        names = tuple(str(i) for i in items[1:] if isinstance(i, Token) and i.type == "IDENT")
-        numbers = [i for i in items[1:] if isinstance(i, Token) and i.type == "INT"]
+        names = tuple(str(i) for i in items[1:] if _is_token(i) and i.type == "IDENT")
+        numbers = [i for i in items[1:] if _is_token(i) and i.type == "INT"]
         index = self._int_value(str(numbers[0]), meta) if numbers else None
         return ast.Register(kind, names, index, span=self._span(meta))
 
@@ -379,7 +432,7 @@ class ToAst(Transformer[Token, Any]):
 
     def function_decl(self, meta: Any, items: list[Any]) -> ast.FunctionDecl:
         storage = _tokens(tuple(items), "STORAGE_CLASS", "TYPE_MODIFIER")
-        rest = [i for i in items if not (isinstance(i, Token) and i.type != "IDENT")]
+        rest = [i for i in items if not (_is_token(i) and i.type != "IDENT")]
         return_type, name, params, semantic, *body_or_none = rest
         body = body_or_none[0] if body_or_none else None  # a forward declaration has none
         return ast.FunctionDecl(
@@ -393,7 +446,7 @@ class ToAst(Transformer[Token, Any]):
         modifiers = _tokens(tuple(items), "PARAM_MODIFIER", "INTERP_MODIFIER")
         type_, name, dims, semantic, default = items[len(modifiers) :]
         return ast.Param(
-            modifiers, type_, str(name), dims, semantic, default, span=self._span(meta)
+            modifiers, type_, str(name), dims or (), semantic, default, span=self._span(meta)
         )
 
     # ---- types
@@ -481,7 +534,7 @@ class ToAst(Transformer[Token, Any]):
         return ast.EmptyStmt(span=self._span(meta))
 
     def attributes(self, meta: Any, items: list[Any]) -> tuple[str, ...]:
-        return tuple(str(i) for i in items if isinstance(i, Token) and i.type == "IDENT")
+        return tuple(str(i) for i in items if _is_token(i) and i.type == "IDENT")
 
     def if_stmt(self, meta: Any, items: list[Any]) -> ast.If:
         attributes, cond, then, *otherwise = items
@@ -624,10 +677,12 @@ class ToAst(Transformer[Token, Any]):
         text = str(items[0])
         return ast.Literal(text == "true", "bool", text, span=self._span(meta))
 
-    def __default__(self, data: Any, children: list[Any], meta: Any) -> Any:
-        if data == "pass":
-            return self.pass_(meta, children)
-        raise NotImplementedError(f"no AST builder for grammar rule {data!r}")
+    def builders(self) -> dict[str, Callable[[Any, list[Any]], Any]]:
+        """The methods by the grammar rule they build; `pass` is a keyword in Python."""
+        named = {n: getattr(self, n) for n in dir(type(self)) if not n.startswith("_")}
+        named.pop("builders")
+        named["pass"] = named.pop("pass_")
+        return named
 
 
 # C's binary precedence (higher binds tighter); twin of glsl/generator.PRECEDENCE.
@@ -654,5 +709,125 @@ def _opt_str(token: Any) -> str | None:
     return None if token is None else str(token)
 
 
+# ---- building during the parse
+#
+# lark's own position tracking and its Tree-then-Transformer pass cost two thirds of a parse.
+# Instead each rule gets one callback that filters its children as lark would (keywords and
+# punctuation out, `_rule`s spliced in, None for a missing `[optional]`), calls the builder's
+# method and returns a `_Reduced`: the value with the extent of everything the rule consumed,
+# punctuation included. The method receives that extent as `meta`.
+
+
+class _Reduced:
+    """One reduction's value and the text it spans (line 0: it consumed nothing)."""
+
+    __slots__ = ("column", "end_column", "end_line", "line", "value")
+
+    def __init__(self, line: int, column: int, end_line: int, end_column: int) -> None:
+        self.value: Any = None
+        self.line, self.column, self.end_line, self.end_column = line, column, end_line, end_column
+
+
+def _unboxed(child: Any) -> Any:
+    return child.value if type(child) is _Reduced else child
+
+
+class _BuildingLark(Lark):
+    """Lark whose reductions call `builder` directly; see `_Reduced`."""
+
+    builder: ToAst
+    lock = threading.Lock()
+
+    def _prepare_callbacks(self) -> None:
+        super()._prepare_callbacks()
+        builder = self.options.transformer
+        assert isinstance(builder, ToAst)
+        methods = builder.builders()
+        for rule in list(self._callbacks):
+            if isinstance(rule, Rule):
+                self._callbacks[rule] = _rule_callback(rule, methods.get(_rule_name(rule)))
+
+
+def _rule_name(rule: Rule) -> str:
+    return str(rule.alias or rule.options.template_source or rule.origin.name)
+
+
+def _kept_children(rule: Rule) -> tuple[list[tuple[int, bool, int]], int]:
+    """Which of `rule`'s symbols its builder sees, as lark decides it.
+
+    Per kept symbol: (index, splice an inlined `_rule`'s children?, Nones to put before it,
+    one per missing `[optional]`); and the Nones after the last.
+    """
+    expansion = rule.expansion
+    flags = rule.options.empty_indices  # with maybe_placeholders: True where a None goes
+    if flags:
+        runs = "".join("1" if f else "0" for f in flags).split("0")
+        nones_before = [len(run) for run in runs]
+    else:
+        nones_before = [0] * (len(expansion) + 1)
+    kept, pending = [], 0
+    for index, symbol in enumerate(expansion):
+        pending += nones_before[index]
+        if rule.options.keep_all_tokens or not (isinstance(symbol, Terminal) and symbol.filter_out):
+            splice = not symbol.is_term and symbol.name.startswith("_")
+            kept.append((index, splice, pending))
+            pending = 0
+    return kept, pending + nones_before[len(expansion)]
+
+
+def _is_inlined(rule: Rule, kept: list[tuple[int, bool, int]], trailing_nones: int) -> bool:
+    """True when the rule needs no builder: a `_rule` (spliced into its parent) or a `?rule`
+    alternative that always hands on its one child."""
+    if rule.origin.name.startswith("_"):
+        return True
+    children = len(kept) + sum(nones for _, _, nones in kept) + trailing_nones
+    single = children == 1 and not any(splice for _, splice, _ in kept)
+    return bool(rule.options.expand1) and not rule.alias and single
+
+
+def _rule_callback(rule: Rule, method: Callable[[Any, list[Any]], Any] | None) -> Any:
+    kept, trailing_nones = _kept_children(rule)
+    passes_single = bool(rule.options.expand1) and not rule.alias
+    alone = kept == [(0, False, 0)] and len(rule.expansion) == 1 and not trailing_nones
+    if passes_single and alone:
+        # `?a: b`: the child goes on as it is. Half an expression's reductions are these
+        # (assign -> conditional -> binary -> unary -> postfix -> primary).
+        return lambda children: children[0]
+    name = _rule_name(rule)
+    if method is None and not _is_inlined(rule, kept, trailing_nones):
+        raise TypeError(f"ToAst has no builder for the grammar rule {name!r}")
+
+    def reduce(children: list[Any]) -> _Reduced:
+        # Plain loops and inlined unboxing: this runs once per reduction.
+        for first in children:
+            if type(first) is not _Reduced or first.line:
+                for last in reversed(children):
+                    if type(last) is not _Reduced or last.line:
+                        break
+                reduced = _Reduced(first.line, first.column, last.end_line, last.end_column)
+                break
+        else:
+            reduced = _Reduced(0, 0, 0, 0)
+        items: list[Any] = []
+        for index, splice, nones in kept:
+            if nones:
+                items += [None] * nones
+            child = children[index]
+            if splice:
+                items += child.value.children
+            else:
+                items.append(child.value if type(child) is _Reduced else child)
+        if trailing_nones:
+            items += [None] * trailing_nones
+        if passes_single and len(items) == 1:
+            reduced.value = items[0]
+        elif method is None:  # an inlined `_rule` or a repetition: its parent splices it
+            reduced.value = Tree(name, items)
+        else:
+            reduced.value = method(reduced, items)
+        return reduced
+
+    return reduce
+
+
 __all__ = ["ToAst", "parse"]
-_ = Tree  # lark's Tree is the transformer's input type

@@ -68,11 +68,15 @@ class LineMap:
         self, line: int, col: int, end_line: int | None = None, end_col: int | None = None
     ) -> Span:
         """Map a (line, col)-(end_line, end_col) range of the output back to the original file."""
-        start = self.origin(line)
+        origins = self.origins
         end_line = line if end_line is None else end_line
-        end = self.origin(end_line)
+        if 0 < line <= len(origins) and 0 < end_line <= len(origins):
+            # One call per AST node while parsing: index directly when no clamping is needed.
+            start, end = origins[line - 1], origins[end_line - 1]
+        else:
+            start, end = self.origin(line), self.origin(end_line)
         if end.source is not start.source:
-            end, end_line, end_col = start, line, None
+            end, end_col = start, None
         return Span(
             start.source.name,
             start.line,

@@ -3,6 +3,7 @@ located diagnostics."""
 
 from __future__ import annotations
 
+import importlib
 from typing import Any
 
 import pytest
@@ -13,6 +14,7 @@ from fxcompat.parse import parse
 from fxcompat.preprocess import preprocess
 from fxcompat.source import SourceFile
 from fxcompat.typecheck import TypedModule, check
+from tests.corpus_layout import CORPUS, area_of
 
 
 def module(text: str) -> ast.Module:
@@ -283,3 +285,44 @@ def test_a_very_long_operator_chain_is_an_error_not_a_recursion_crash() -> None:
 def test_an_oversized_effect_is_refused() -> None:
     with pytest.raises(FxError, match="fxcompat reads at most 1024 KiB"):
         module("float x;\n" * 150_000)
+
+
+def _outcome(parser: Any, path: Any) -> Any:
+    """The module with every node's span, or the error text, of one corpus case."""
+    parsing = importlib.import_module("fxcompat.parse")
+    try:
+        pre = preprocess(path, include_dirs=[area_of(path)])
+        built = parsing._parse_with(parser, pre)
+    except FxError as exc:
+        return str(exc)
+    return built, [(type(n).__name__, n.span) for n in ast.walk(built)]
+
+
+def test_compiled_parser_builds_exactly_what_pure_lark_builds() -> None:
+    pytest.importorskip("lark_cython")
+    parsing = importlib.import_module("fxcompat.parse")
+    compiled, pure = parsing._parser(compiled=True), parsing._parser(compiled=False)
+    cases = sorted(CORPUS.rglob("*.fx"))
+    assert len(cases) > 100
+    for path in cases:
+        assert _outcome(compiled, path) == _outcome(pure, path), path
+
+
+def test_a_statement_span_covers_its_keyword_and_semicolon() -> None:
+    # lark drops keywords and punctuation before a rule's builder runs; spans still hold them.
+    m = module("float f(float a)\n{\n    if (a > 0) return (a + 1) * 2;\n    return a;\n}\n")
+    if_, ret = m.decls[0].body.stmts  # type: ignore[attr-defined]
+    assert (if_.span.line, if_.span.col, if_.span.end_col) == (3, 5, 35)
+    assert (ret.span.line, ret.span.col, ret.span.end_col) == (4, 5, 14)
+    assert (if_.then.span.col, if_.then.span.end_col) == (16, 35)
+
+
+def test_a_grammar_rule_without_a_builder_is_caught_when_the_parser_is_made() -> None:
+    parsing = importlib.import_module("fxcompat.parse")
+
+    class Incomplete(parsing.ToAst):  # type: ignore[name-defined,misc]
+        def builders(self) -> dict[str, Any]:
+            return {k: v for k, v in super().builders().items() if k != "int_literal"}
+
+    with pytest.raises(TypeError, match="'int_literal'"):
+        parsing._open(parsing._BuildingLark, False, transformer=Incomplete())

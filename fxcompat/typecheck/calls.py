@@ -8,6 +8,7 @@ checker turns that into `Convert` nodes and diagnostics.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -46,6 +47,13 @@ class NoMatch(Exception):
 
 def match_intrinsic(intrinsic: Intrinsic, args: Sequence[Type]) -> Match:
     """Pick the first overload of `intrinsic` that the argument types fit."""
+    return _match_known(intrinsic, tuple(args))
+
+
+@functools.lru_cache(maxsize=4096)
+def _match_known(intrinsic: Intrinsic, args: tuple[Type, ...]) -> Match:
+    # Types and the table are immutable, and an effect calls few distinct overloads many
+    # times: resolving each once takes a quarter off type checking. (NoMatch is not cached.)
     if intrinsic.special == "mul":
         return match_mul(args)
     if intrinsic.special in ("transpose", "determinant"):
