@@ -516,6 +516,13 @@ class ToAst:
         _, profile, entry, args = items
         return ast.CompileShader(str(profile), str(entry), args or (), span=self._span(meta))
 
+    def asm_shader(self, meta: Any, items: list[Any]) -> ast.CompileShader:
+        message = (
+            "assembly shaders (asm { ... }) are not supported: fxcompat translates HLSL; "
+            "write this shader as an HLSL function and use `compile`"
+        )
+        raise FxError.at(Code.UNSUPPORTED, message, self._span(meta))
+
     def texture_ref(self, meta: Any, items: list[Any]) -> ast.TextureRef:
         return ast.TextureRef(str(items[0]), span=self._span(meta))
 

@@ -215,9 +215,13 @@ def _strip_comments(lines: list[_Logical]) -> tuple[list[_Logical], tuple[int, i
 
 
 def _initial_macros(defines: Mapping[str, str]) -> dict[str, Macro]:
-    """The predefined macros, then the caller's (object-like only: a name and its text)."""
+    """The predefined macros, then the caller's: `NAME` -> text, or `NAME(a, b)` -> body."""
     macros = {name: Macro(name, (), dynamic=name) for name in ("__FILE__", "__LINE__")}
     for name, value in {**PREDEFINED, **defines}.items():
+        if "(" in name:
+            macro = _function_like_define(name, value)
+            macros[macro.name] = macro
+            continue
         if not _NAME_RE.fullmatch(name) or name == "defined":
             raise FxError.at(Code.OPTION, f"cannot define {name!r}: not a valid macro name")
         if len(value.splitlines()) > 1:
@@ -225,6 +229,23 @@ def _initial_macros(defines: Mapping[str, str]) -> dict[str, Macro]:
         body = define_body(tokenize(_strip_line(value, False)[0]), name, None, None)
         macros[name] = Macro(name, body, plain=is_plain(body))
     return macros
+
+
+def _function_like_define(head: str, value: str) -> Macro:
+    """`-D "F(x)=x * 2"`: read as `#define F(x) x * 2` would be, errors located in the option."""
+    if len(value.splitlines()) > 1:
+        raise FxError.at(Code.OPTION, f"the value of macro {head!r} must be a single line")
+    text = f"{head} {value}"  # the option as a #define line; the caret shows it as typed
+    where = _Where(SourceFile("<command line>", f"{head}={value}"), 1, "<command line>", 1)
+    try:
+        macro = parse_define(text, 0, where)
+    except FxError as exc:  # a mistake in the option, not in the effect
+        first = exc.diagnostics[0]
+        raise FxError.at(Code.OPTION, first.message, first.span) from None
+    if not text.startswith(f"{macro.name}("):  # `F (x)=...`: a space makes it object-like
+        message = f"cannot define {head!r}: no space may come between a macro's name and '('"
+        raise FxError.at(Code.OPTION, message)
+    return macro
 
 
 @lru_cache(maxsize=32)

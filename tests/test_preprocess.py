@@ -109,6 +109,19 @@ def test_invalid_define_name_from_the_api_is_an_error() -> None:
     assert diag.code is Code.OPTION and "'A B'" in diag.message
 
 
+def test_function_like_defines_from_the_api_expand_like_hash_define() -> None:
+    defines = {"SCALE(v,k)": "((v) * (k))", "CALL(f, ...)": "f(__VA_ARGS__)"}
+    assert lines("SCALE(c, 2) CALL(g, 1, 2)\n", defines=defines) == ["((c) * (2)) g(1, 2)"]
+
+
+def test_a_bad_function_like_define_is_an_option_error_pointing_into_the_option() -> None:
+    diag = failure("x\n", defines={"F(v,v)": "v"})
+    assert diag.code is Code.OPTION and "parameter 'v' appears twice" in diag.message
+    assert (diag.span.file, diag.span.col) == ("<command line>", 5)  # type: ignore[union-attr]
+    diag = failure("x\n", defines={"F (v)": "v"})
+    assert diag.code is Code.OPTION and "between a macro's name and '('" in diag.message
+
+
 def test_line_and_file_macros_give_the_original_position() -> None:
     out = lines("\n\nint l = __LINE__;\nstring f = __FILE__;\n")
     assert out[2:] == ["int l = 3;", 'string f = "main.fx";']
