@@ -18,6 +18,7 @@ from fxcompat.effect import EffectModel, build
 from fxcompat.glsl import Translation, translate_effect
 from fxcompat.parse import parse
 from fxcompat.preprocess import Preprocessed, preprocess
+from fxcompat.source import SourceFile
 from fxcompat.typecheck import TypedModule, check
 
 
@@ -33,12 +34,13 @@ class CompiledEffect:
 
 
 def compile_effect(
-    path: str | os.PathLike[str],
+    path: SourceFile | str | os.PathLike[str],
     *,
     defines: Mapping[str, str] | None = None,
     include_dirs: Sequence[str | os.PathLike[str]] = (),
 ) -> CompiledEffect:
-    """Run every front-end stage on the effect at `path`; raises FxError on errors."""
+    """Run every front-end stage on the effect at `path` (or held in a `SourceFile`, whose
+    includes resolve from the directory of its name); raises FxError on errors."""
     try:
         return _compile(path, defines, include_dirs)
     except RecursionError:
@@ -48,7 +50,7 @@ def compile_effect(
 
 
 def _compile(
-    path: str | os.PathLike[str],
+    path: SourceFile | str | os.PathLike[str],
     defines: Mapping[str, str] | None,
     include_dirs: Sequence[str | os.PathLike[str]],
 ) -> CompiledEffect:
@@ -68,7 +70,8 @@ def _compile(
     typed = check(module)
     lap("typecheck")
     sink = DiagnosticSink()
-    model = build(typed, sink, name=Path(path).stem)
+    name = path.name if isinstance(path, SourceFile) else path
+    model = build(typed, sink, name=Path(name).stem)
     sink.raise_if_errors()
     lap("effect")
     file_ids = {f.name: i for i, f in enumerate(pre.files)}

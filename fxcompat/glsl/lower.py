@@ -316,7 +316,18 @@ def lower_binary(expr: ast.BinaryOp, typed: TypedModule) -> Any:
         return GlslCall("matrixCompMult", (expr.left, expr.right), span=expr.span)
     if expr.op == "%" and isinstance(operand, Scalar | Vector) and operand.kind.is_float:
         return GlslCall("fx_fmod", (expr.left, expr.right), span=expr.span)
+    helper = _signed_int_helper(expr.op, operand)
+    if helper is not None:
+        return GlslCall(helper, (expr.left, expr.right), span=expr.span)
     return None
+
+
+def _signed_int_helper(op: str, operand: Type) -> str | None:
+    """fx_idiv / fx_imod for `/` and `%` (or `/=`, `%=`) on signed ints: GLSL leaves negative
+    operands undefined, HLSL truncates toward zero."""
+    if not (isinstance(operand, Scalar | Vector) and operand.kind is Kind.INT):
+        return None
+    return {"/": "fx_idiv", "%": "fx_imod", "/=": "fx_idiv", "%=": "fx_imod"}.get(op)
 
 
 def lower_assign(expr: ast.Assign, typed: TypedModule) -> Any:
@@ -324,6 +335,7 @@ def lower_assign(expr: ast.Assign, typed: TypedModule) -> Any:
 
     - `m *= n` on matrices is component-wise in HLSL: `m = matrixCompMult(m, n)`;
     - `f %= g` on floats is C's fmod: `f = fx_fmod(f, g)`;
+    - `i /= j`, `i %= j` on signed ints truncate toward zero: `i = fx_idiv(i, j)`;
     - `m._m30_m31 = v` writes several matrix elements: `(m[3][0] = v.x, m[3][1] = v.y)`.
     """
     target = typed.type_of(expr.target)
@@ -331,6 +343,9 @@ def lower_assign(expr: ast.Assign, typed: TypedModule) -> Any:
         return GlslOp("=", expr.target, GlslCall("matrixCompMult", (expr.target, expr.value)))
     if expr.op == "%=" and isinstance(target, Scalar | Vector) and target.kind.is_float:
         return GlslOp("=", expr.target, GlslCall("fx_fmod", (expr.target, expr.value)))
+    helper = _signed_int_helper(expr.op, target)
+    if helper is not None:
+        return GlslOp("=", expr.target, GlslCall(helper, (expr.target, expr.value)))
     if expr.op == "=" and isinstance(expr.target, ast.Member):
         return _lower_element_writes(expr, typed)
     return None

@@ -20,6 +20,7 @@ from fxcompat.typecheck.scope import Symbol
 from fxcompat.types import Array, Sampler, Struct, Texture, Type
 
 _GEN_TYPES = ("float", "vec2", "vec3", "vec4")
+_GEN_INT_TYPES = ("int", "ivec2", "ivec3", "ivec4")
 
 
 def _helper_saturate(t: str) -> str:
@@ -35,6 +36,17 @@ def _helper_saturate(t: str) -> str:
 def _helper_fmod(t: str) -> str:
     # HLSL fmod truncates toward zero like C; GLSL mod floors.
     return f"{t} fx_fmod({t} a, {t} b) {{ return a - b * trunc(a / b); }}"
+
+
+def _helper_idiv(t: str) -> str:
+    # GLSL leaves int / and % undefined for negative operands; HLSL's truncate toward zero, as
+    # C's do. On magnitudes both are defined; the signs are put back after.
+    return f"{t} fx_idiv({t} a, {t} b) {{ return (abs(a) / abs(b)) * sign(a) * sign(b); }}"
+
+
+def _helper_imod(t: str) -> str:
+    # C's remainder takes the sign of the dividend.
+    return f"{t} fx_imod({t} a, {t} b) {{ return (abs(a) % abs(b)) * sign(a); }}"
 
 
 def _truth(name: str, reduce: str) -> list[str]:
@@ -90,6 +102,7 @@ HELPERS = {
     "fx_lit": _helper_lit,
     "fx_isfinite": _helper_isfinite,
 }
+INT_HELPERS = {"fx_idiv": _helper_idiv, "fx_imod": _helper_imod}
 TRUTH_HELPERS = {"fx_any": "any", "fx_all": "all"}
 
 
@@ -239,6 +252,9 @@ def _dim(t: Type) -> str:
 def helper_text(body: str) -> list[str]:
     """Definitions of the fx_ helpers `body` calls (overloads for every type they take)."""
     lines = [make(t) for name, make in HELPERS.items() if f"{name}(" in body for t in _GEN_TYPES]
+    lines += [
+        make(t) for name, make in INT_HELPERS.items() if f"{name}(" in body for t in _GEN_INT_TYPES
+    ]
     for name, reduce in TRUTH_HELPERS.items():
         if f"{name}(" in body:
             lines += _truth(name, reduce)

@@ -19,9 +19,10 @@ CORNFLOWER_BLUE = (100 / 255, 149 / 255, 237 / 255, 1.0)
 
 
 class RenderTarget:
-    """An RGBA8 colour buffer with a 24-bit depth buffer on `ctx`."""
+    """An RGBA colour buffer (RGBA8, or RGBA32F with `float32=True`: shader results unclamped
+    and unrounded, for checking numbers) with a 24-bit depth buffer on `ctx`."""
 
-    def __init__(self, ctx: Any, size: tuple[int, int]):
+    def __init__(self, ctx: Any, size: tuple[int, int], float32: bool = False):
         width, height = size
         if not (0 < width <= 16384 and 0 < height <= 16384):
             raise ValueError(f"render size must be 1..16384 pixels per side, not {size}")
@@ -30,7 +31,8 @@ class RenderTarget:
         # next one, and GL must never be left pointing at a deleted framebuffer.
         self.previous = ctx.detect_framebuffer()
         self.size = (width, height)
-        self.color = ctx.renderbuffer((width, height), 4)
+        self.float32 = float32
+        self.color = ctx.renderbuffer((width, height), 4, dtype="f4" if float32 else "f1")
         self.depth = ctx.depth_renderbuffer((width, height))
         self.framebuffer = ctx.framebuffer(
             color_attachments=[self.color], depth_attachment=self.depth
@@ -40,9 +42,12 @@ class RenderTarget:
         self.framebuffer.use()
         self.framebuffer.clear(*color, depth=1.0)
 
-    def read(self) -> npt.NDArray[np.uint8]:
-        """(height, width, 4) uint8, row 0 = top of the image."""
+    def read(self) -> npt.NDArray[Any]:
+        """(height, width, 4) uint8 (float32 for a float target), row 0 = top of the image."""
         width, height = self.size
+        if self.float32:
+            data = self.framebuffer.read(components=4, alignment=1, dtype="f4")
+            return np.frombuffer(data, dtype=np.float32).reshape(height, width, 4).copy()
         data = self.framebuffer.read(components=4, alignment=1)
         return np.frombuffer(data, dtype=np.uint8).reshape(height, width, 4).copy()
 

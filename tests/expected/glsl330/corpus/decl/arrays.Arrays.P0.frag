@@ -1,5 +1,14 @@
 #version 330 core
 
+int fx_idiv(int a, int b) { return (abs(a) / abs(b)) * sign(a) * sign(b); }
+ivec2 fx_idiv(ivec2 a, ivec2 b) { return (abs(a) / abs(b)) * sign(a) * sign(b); }
+ivec3 fx_idiv(ivec3 a, ivec3 b) { return (abs(a) / abs(b)) * sign(a) * sign(b); }
+ivec4 fx_idiv(ivec4 a, ivec4 b) { return (abs(a) / abs(b)) * sign(a) * sign(b); }
+int fx_imod(int a, int b) { return (abs(a) % abs(b)) * sign(a); }
+ivec2 fx_imod(ivec2 a, ivec2 b) { return (abs(a) % abs(b)) * sign(a); }
+ivec3 fx_imod(ivec3 a, ivec3 b) { return (abs(a) % abs(b)) * sign(a); }
+ivec4 fx_imod(ivec4 a, ivec4 b) { return (abs(a) % abs(b)) * sign(a); }
+
 vec2 Taps[4] = vec2[4](vec2(0.0, 0.0), vec2(1.0, 0.0), vec2(0.0, 1.0), vec2(1.0, 1.0));
 
 in vec4 v_COLOR0;
@@ -30,7 +39,7 @@ vec4 ArrayPS(vec4 color)
     for (int i = 0; i < 4; i++)
     {
 #line 39 0
-        weights[i] = dot(Taps[i], color.rg) + grid[i / 2 * 2 + i % 2];
+        weights[i] = dot(Taps[i], color.rg) + grid[fx_idiv(i, 2) * 2 + fx_imod(i, 2)];
     }
 #line 41 0
     return color * vec4(Average(weights));

@@ -1,5 +1,10 @@
 #version 330 core
 
+int fx_imod(int a, int b) { return (abs(a) % abs(b)) * sign(a); }
+ivec2 fx_imod(ivec2 a, ivec2 b) { return (abs(a) % abs(b)) * sign(a); }
+ivec3 fx_imod(ivec3 a, ivec3 b) { return (abs(a) % abs(b)) * sign(a); }
+ivec4 fx_imod(ivec4 a, ivec4 b) { return (abs(a) % abs(b)) * sign(a); }
+
 struct VSOutput
 {
     vec4 Position;
@@ -24,7 +29,7 @@ VSOutput ArrayVS(vec4 position, float instance)
 #line 28 0
     output_.Position = ViewProjection * (Instances[index] * position);
 #line 29 0
-    output_.Color = Palette[index % 4];
+    output_.Color = Palette[fx_imod(index, 4)];
 #line 30 0
     return output_;
 }

@@ -1,5 +1,10 @@
 #version 330 core
 
+int fx_imod(int a, int b) { return (abs(a) % abs(b)) * sign(a); }
+ivec2 fx_imod(ivec2 a, ivec2 b) { return (abs(a) % abs(b)) * sign(a); }
+ivec3 fx_imod(ivec3 a, ivec3 b) { return (abs(a) % abs(b)) * sign(a); }
+ivec4 fx_imod(ivec4 a, ivec4 b) { return (abs(a) % abs(b)) * sign(a); }
+
 in vec3 v_TEXCOORD0;
 in vec2 v_TEXCOORD1;
 layout(location = 0) out vec4 o_COLOR0;
@@ -12,7 +17,7 @@ vec4 CastPS(vec3 normal, vec2 texCoord)
 #line 25 0
     float shade = float(cell) / 8.0;
 #line 26 0
-    bool odd = bool(cell % 2);
+    bool odd = bool(fx_imod(cell, 2));
 #line 27 0
     vec3 n = normalize(normal);
 #line 28 0
