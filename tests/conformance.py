@@ -153,3 +153,64 @@ def _points(ctx: Any, effect_pass: Any, inputs: Inputs) -> Any:
         data = np.ascontiguousarray(channels[attribute.semantic], dtype="f4")
         content.append((ctx.buffer(data.tobytes()), "4f", attribute.name))
     return ctx.vertex_array(effect_pass.program, content)
+
+
+_QUAD_EFFECT = """\
+struct VSOut
+{{
+    float4 Position : POSITION0;
+    float4 P : TEXCOORD0;
+}};
+VSOut VS(float4 position : POSITION0, float4 p : TEXCOORD0)
+{{
+    VSOut output;
+    output.Position = position;
+    output.P = p;
+    return output;
+}}
+float4 PS(VSOut input, float2 vpos : VPOS, float face : VFACE) : COLOR0
+{{
+    return {result};
+}}
+technique Quad
+{{
+    pass P0
+    {{
+        CullMode = None;
+        VertexShader = compile vs_3_0 VS();
+        PixelShader = compile ps_3_0 PS();
+    }}
+}}
+"""
+
+
+def evaluate_quad(ctx: Any, result: str, clockwise: bool = True) -> Any:
+    """Render a full-screen quad whose pixel shader returns `result` (HLSL, float4), given
+    `input.P` = the D3D pixel coordinates (x right, y down) interpolated, `vpos` and `face`.
+    `clockwise`: D3D's front-facing winding, else the back face is drawn. (SIDE, SIDE, 4)."""
+    compiled = compile_effect(SourceFile("quad.fx", _QUAD_EFFECT.format(result=result)))
+    effect_pass = Effect(compiled, ctx).current_technique.passes[0]
+    # Corners in D3D clip space (+y up) and the pixel coordinates there (+y down).
+    corners = np.array([[-1, 1], [1, 1], [1, -1], [-1, -1]], dtype=np.float64)
+    position = np.column_stack([corners, np.zeros(4), np.ones(4)])
+    pixel = np.column_stack([(corners[:, 0] + 1) / 2 * SIDE, (1 - corners[:, 1]) / 2 * SIDE])
+    coordinates = np.column_stack([pixel, np.zeros((4, 2))])
+    order = [0, 1, 2, 0, 2, 3] if clockwise else [0, 2, 1, 0, 3, 2]
+    channels = {"POSITION0": position[order], "TEXCOORD0": coordinates[order]}
+    target = RenderTarget(ctx, (SIDE, SIDE), float32=True)
+    try:
+        target.clear((MISSING,) * 4)
+        ctx.viewport = (0, 0, SIDE, SIDE)
+        effect_pass.apply()
+        content = [
+            (ctx.buffer(np.ascontiguousarray(channels[a.semantic], "f4").tobytes()), "4f", a.name)
+            for a in effect_pass.glsl.interface.attributes
+            if a.name in effect_pass.program
+        ]
+        vao = ctx.vertex_array(effect_pass.program, content)
+        vao.render(ctx.TRIANGLES)
+        vao.release()
+        restore_default_states(ctx)
+        return target.read()
+    finally:
+        target.release()

@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 import pytest
 
-from tests.conformance import STAGES, evaluate, random_inputs
+from tests.conformance import SIDE, STAGES, evaluate, evaluate_quad, random_inputs
 
 F = np.float64
 Array = Any  # (samples, 4) float64 inputs -> (samples, k) expected
@@ -695,3 +695,31 @@ def test_hlsl_expression_matches_numpy(ctx: Any, case: Case, stage: str) -> None
         equal_nan=True,
         err_msg=f"{case.name} in the {stage} shader",
     )
+
+
+# ---- pixel-quad semantics: derivatives, VPOS, VFACE (D3D orientation under our y flip)
+
+PIXEL_CENTRES = np.stack(np.meshgrid(np.arange(SIDE) + 0.5, np.arange(SIDE) + 0.5), axis=-1)
+
+
+def test_interpolation_gives_d3d_pixel_coordinates(ctx: Any) -> None:
+    got = evaluate_quad(ctx, "input.P")
+    np.testing.assert_allclose(got[..., :2], PIXEL_CENTRES, atol=1e-5)
+
+
+def test_ddx_and_ddy_follow_d3d_axes(ctx: Any) -> None:
+    # D3D's ddy grows downward (rows); the y flip must not turn its sign.
+    got = evaluate_quad(ctx, "float4(ddx(input.P.xy), ddy(input.P.xy))")
+    np.testing.assert_allclose(got, np.broadcast_to([1.0, 0.0, 0.0, 1.0], got.shape), atol=1e-5)
+
+
+def test_vpos_is_the_d3d_pixel_position(ctx: Any) -> None:
+    # Pixel centres at +0.5, as D3D10 and MonoGame (the D3D9 half-pixel convention is off).
+    got = evaluate_quad(ctx, "float4(vpos, 0, 0)")
+    np.testing.assert_allclose(got[..., :2], PIXEL_CENTRES, atol=1e-5)
+
+
+@pytest.mark.parametrize(("clockwise", "face"), [(True, 1.0), (False, -1.0)])
+def test_vface_is_positive_for_d3d_front_faces(ctx: Any, clockwise: bool, face: float) -> None:
+    got = evaluate_quad(ctx, "float4(face > 0 ? 1 : -1, 0, 0, 0)", clockwise=clockwise)
+    assert np.all(got[..., 0] == face)
