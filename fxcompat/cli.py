@@ -55,6 +55,7 @@ def _parser() -> argparse.ArgumentParser:
         default="glsl",
         help="print the output of an earlier stage instead",
     )
+    _add_half_pixel_argument(translate)
     translate.set_defaults(handler=run_translate)
 
     inspect = commands.add_parser(
@@ -94,6 +95,7 @@ def _parser() -> argparse.ArgumentParser:
     )
     render.add_argument("--timings", action="store_true", help="print the time of each stage")
     render.add_argument("-o", "--output", type=Path, required=True, help="PNG file to write")
+    _add_half_pixel_argument(render)
     render.set_defaults(handler=run_render)
     return parser
 
@@ -106,6 +108,14 @@ def _add_effect_arguments(parser: argparse.ArgumentParser) -> None:
     )
 
 
+def _add_half_pixel_argument(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--d3d9-half-pixel",
+        action="store_true",
+        help="emulate D3D9's pixel centres (half a pixel off GL's), to compare with XNA on D3D9",
+    )
+
+
 def _defines(items: list[str]) -> dict[str, str]:
     pairs = (item.split("=", 1) if "=" in item else (item, "1") for item in items)
     return {name: value for name, value in pairs}
@@ -113,7 +123,10 @@ def _defines(items: list[str]) -> dict[str, str]:
 
 def _compile(args: argparse.Namespace) -> CompiledEffect:
     compiled = compile_effect(
-        args.effect, defines=_defines(args.defines), include_dirs=args.include_dirs
+        args.effect,
+        defines=_defines(args.defines),
+        include_dirs=args.include_dirs,
+        half_pixel_offset=getattr(args, "d3d9_half_pixel", False),
     )
     for warning in compiled.warnings:
         # One line per warning, as fxc prints them; errors get the source line and caret.

@@ -38,11 +38,15 @@ def compile_effect(
     *,
     defines: Mapping[str, str] | None = None,
     include_dirs: Sequence[str | os.PathLike[str]] = (),
+    half_pixel_offset: bool = False,
 ) -> CompiledEffect:
     """Run every front-end stage on the effect at `path` (or held in a `SourceFile`, whose
-    includes resolve from the directory of its name); raises FxError on errors."""
+    includes resolve from the directory of its name); raises FxError on errors.
+
+    `half_pixel_offset=True` emulates D3D9's pixel centres (off, as in D3D10+ and MonoGame).
+    """
     try:
-        return _compile(path, defines, include_dirs)
+        return _compile(path, defines, include_dirs, half_pixel_offset)
     except RecursionError:
         # Backstop for every stage: a tree too deep for Python's stack is the input's fault.
         message = "the effect nests expressions or statements too deeply to process"
@@ -53,6 +57,7 @@ def _compile(
     path: SourceFile | str | os.PathLike[str],
     defines: Mapping[str, str] | None,
     include_dirs: Sequence[str | os.PathLike[str]],
+    half_pixel_offset: bool,
 ) -> CompiledEffect:
     timings: dict[str, float] = {}
     start = time.perf_counter()
@@ -75,7 +80,7 @@ def _compile(
     sink.raise_if_errors()
     lap("effect")
     file_ids = {f.name: i for i, f in enumerate(pre.files)}
-    translation = translate_effect(model, sink, file_ids)
+    translation = translate_effect(model, sink, file_ids, half_pixel_offset)
     sink.raise_if_errors()
     lap("glsl")
     warnings = (*typed.warnings, *sink.warnings)

@@ -184,11 +184,14 @@ technique Quad
 """
 
 
-def evaluate_quad(ctx: Any, result: str, clockwise: bool = True) -> Any:
+def evaluate_quad(
+    ctx: Any, result: str, clockwise: bool = True, half_pixel_offset: bool = False
+) -> Any:
     """Render a full-screen quad whose pixel shader returns `result` (HLSL, float4), given
     `input.P` = the D3D pixel coordinates (x right, y down) interpolated, `vpos` and `face`.
     `clockwise`: D3D's front-facing winding, else the back face is drawn. (SIDE, SIDE, 4)."""
-    compiled = compile_effect(SourceFile("quad.fx", _QUAD_EFFECT.format(result=result)))
+    source = SourceFile("quad.fx", _QUAD_EFFECT.format(result=result))
+    compiled = compile_effect(source, half_pixel_offset=half_pixel_offset)
     effect_pass = Effect(compiled, ctx).current_technique.passes[0]
     # Corners in D3D clip space (+y up) and the pixel coordinates there (+y down).
     corners = np.array([[-1, 1], [1, 1], [1, -1], [-1, -1]], dtype=np.float64)

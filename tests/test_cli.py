@@ -65,6 +65,15 @@ def test_translate_writes_glsl_interface_and_adaptations(tmp_path: Path) -> None
     }
 
 
+def test_translate_with_the_d3d9_half_pixel_offset_says_so() -> None:
+    result = run("translate", EFFECT, "--d3d9-half-pixel")
+    assert result.returncode == 0, result.stderr
+    assert "uniform vec2 fx_half_pixel;" in result.stdout
+    assert "+ vec4(fx_half_pixel * fx_position.w, 0.0, 0.0);" in result.stdout
+    assert "D3D9's half-pixel offset emulated" in result.stdout
+    assert "fx_half_pixel" not in run("translate", EFFECT).stdout
+
+
 def test_translate_stage_dump_shows_the_parse_tree() -> None:
     result = run("translate", EFFECT, "--stage", "parse")
     assert result.returncode == 0

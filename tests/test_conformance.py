@@ -723,3 +723,11 @@ def test_vpos_is_the_d3d_pixel_position(ctx: Any) -> None:
 def test_vface_is_positive_for_d3d_front_faces(ctx: Any, clockwise: bool, face: float) -> None:
     got = evaluate_quad(ctx, "float4(face > 0 ? 1 : -1, 0, 0, 0)", clockwise=clockwise)
     assert np.all(got[..., 0] == face)
+
+
+def test_d3d9_half_pixel_offset_samples_at_integer_pixel_coordinates(ctx: Any) -> None:
+    # D3D9 puts pixel centres on integers: pixel (i, j) sees the geometry at (i, j) and
+    # reports VPOS (i, j). Emulated, GL's pixel centres see what D3D9's would.
+    got = evaluate_quad(ctx, "float4(input.P.xy, vpos)", half_pixel_offset=True)
+    np.testing.assert_allclose(got[..., :2], PIXEL_CENTRES - 0.5, atol=1e-5)
+    np.testing.assert_allclose(got[..., 2:], PIXEL_CENTRES - 0.5, atol=1e-5)

@@ -79,20 +79,31 @@ class Translation:
 
 
 def translate_effect(
-    model: EffectModel, sink: DiagnosticSink, file_ids: dict[str, int]
+    model: EffectModel,
+    sink: DiagnosticSink,
+    file_ids: dict[str, int],
+    half_pixel_offset: bool = False,
 ) -> Translation:
-    """Translate every pass of `model`; errors and warnings go to `sink`."""
+    """Translate every pass of `model`; errors and warnings go to `sink`.
+
+    `half_pixel_offset` emulates D3D9's pixel centres (see `interface.HALF_PIXEL_UNIFORM`).
+    """
     passes = []
     for technique in model.techniques:
         for p in technique.passes:
-            translated = translate_pass(model, technique.name, p, sink, file_ids)
+            translated = translate_pass(model, technique.name, p, sink, file_ids, half_pixel_offset)
             if translated is not None:
                 passes.append(translated)
     return Translation(model, tuple(passes), tuple(sink.warnings))
 
 
 def translate_pass(
-    model: EffectModel, technique: str, p: Pass, sink: DiagnosticSink, file_ids: dict[str, int]
+    model: EffectModel,
+    technique: str,
+    p: Pass,
+    sink: DiagnosticSink,
+    file_ids: dict[str, int],
+    half_pixel_offset: bool = False,
 ) -> PassGLSL | None:
     typed: TypedModule = model.typed
     if p.vertex is None and p.pixel is None:
@@ -103,7 +114,7 @@ def translate_pass(
     ps_info = typed.function(p.pixel.entry) if p.pixel else None
     if (p.vertex and vs_info is None) or (p.pixel and ps_info is None):
         return None  # the effect builder already reported the missing entry point
-    interface = Interface()
+    interface = Interface(half_pixel_offset=half_pixel_offset)
     notes: list[str] = []
     renames: dict[str, str] = {}
     if p.vertex and vs_info:
@@ -213,6 +224,11 @@ def _adaptations(typed: TypedModule, interface: Interface, p: Pass) -> tuple[str
         f"{what} renamed to {new!r} (reserved in GLSL)" for what, new in interface.renames.items()
     ]
     notes += list(CONVENTIONS)
+    if interface.half_pixel_offset:
+        notes.append(
+            "D3D9's half-pixel offset emulated: geometry moves half a pixel right and down "
+            "(uniform fx_half_pixel, set from the viewport) and VPOS reads integer centres"
+        )
     for binding in interface.samplers:
         notes.append(
             f"sampler {binding.sampler!r} reads texture parameter {binding.texture!r} "

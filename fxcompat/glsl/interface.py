@@ -26,6 +26,20 @@ from fxcompat.types import FLOAT, VOID, Kind, Matrix, Scalar, Struct, Type, Vect
 POSITION_FIXUP = (
     "vec4(fx_position.x, -fx_position.y, 2.0 * fx_position.z - fx_position.w, fx_position.w)"
 )
+# D3D9 puts pixel centres on integer coordinates, half a pixel before GL's (and D3D10's). To see
+# what D3D9 sees, geometry moves half a pixel right and down: (1/width, 1/height) in GL's NDC
+# after the flip, times w. The runtime sets this uniform from the viewport at every apply().
+HALF_PIXEL_UNIFORM = "fx_half_pixel"
+HALF_PIXEL_FIXUP = f" + vec4({HALF_PIXEL_UNIFORM} * fx_position.w, 0.0, 0.0)"
+
+
+def position_fixup(interface: Interface, decls: list[str]) -> str:
+    """`gl_Position = ...;` for the vertex stage, with the D3D9 offset when the pass wants it."""
+    if not interface.half_pixel_offset:
+        return f"gl_Position = {POSITION_FIXUP};"
+    decls.append(f"uniform vec2 {HALF_PIXEL_UNIFORM};")
+    return f"gl_Position = {POSITION_FIXUP}{HALF_PIXEL_FIXUP};"
+
 
 FLOAT4 = Vector(Kind.FLOAT, 4)
 _COLOR_OUTPUT = re.compile(r"^COLOR(\d+)$")
@@ -96,6 +110,8 @@ class Interface:
     uniforms: list[Uniform] = field(default_factory=list)
     samplers: list[SamplerBinding] = field(default_factory=list)
     renames: dict[str, str] = field(default_factory=dict)
+    # D3D9's half-pixel offset emulated (`fx_half_pixel`, set by the runtime per viewport).
+    half_pixel_offset: bool = False
 
     def attribute(self, semantic: str) -> Attribute | None:
         return next((a for a in self.attributes if a.semantic == semantic), None)
@@ -247,7 +263,7 @@ class EntryWrapper:
         for slot in self._outputs():
             if slot.semantic in _POSITION_SEMANTICS:
                 lines.append(f"vec4 fx_position = {_converted(slot.access, slot.type, FLOAT4)};")
-                lines.append(f"gl_Position = {POSITION_FIXUP};")
+                lines.append(position_fixup(interface, decls))
                 wrote_position = True
                 continue
             name = f"v_{slot.semantic}"
@@ -270,7 +286,7 @@ class EntryWrapper:
         declared: set[str] = set()
         fills = []
         for slot in self._inputs():
-            source = self._pixel_input(slot, varyings)
+            source = self._pixel_input(slot, varyings, interface.half_pixel_offset)
             if slot.semantic in varyings and slot.semantic not in declared:
                 declared.add(slot.semantic)
                 varying = varyings[slot.semantic]
@@ -298,10 +314,12 @@ class EntryWrapper:
         interface.outputs.append(FragmentOutput(semantic, name, location))
         return f"{name} = {_converted(slot.access, slot.type, FLOAT4)};"
 
-    def _pixel_input(self, slot: _Slot, varyings: dict[str, Varying]) -> str:
+    def _pixel_input(self, slot: _Slot, varyings: dict[str, Varying], half_pixel: bool) -> str:
         if slot.semantic in _POSITION_SEMANTICS or slot.semantic == "VPOS0":
-            # D3D pixel coordinates: row 0 is the top row, which our flipped framebuffer keeps.
-            position = "vec4(gl_FragCoord.xy, gl_FragCoord.z, 1.0 / gl_FragCoord.w)"
+            # D3D pixel coordinates: row 0 is the top row, which our flipped framebuffer keeps;
+            # D3D9's pixel centres are integers (x + 0.5 in GL and D3D10).
+            xy = "gl_FragCoord.xy - vec2(0.5)" if half_pixel else "gl_FragCoord.xy"
+            position = f"vec4({xy}, gl_FragCoord.z, 1.0 / gl_FragCoord.w)"
             return _converted(position, FLOAT4, slot.type)
         if slot.semantic == "VFACE0":
             return _converted("(gl_FrontFacing ? 1.0 : -1.0)", FLOAT, slot.type)
@@ -354,7 +372,7 @@ def passthrough_vertex(pixel: FunctionInfo, interface: Interface) -> str:
     wanted = {s.semantic: s.type for s in slots if s.semantic not in _PIXEL_BUILTINS}
     decls = ["layout(location = 0) in vec4 a_POSITION0;"]
     interface.attributes.append(Attribute("POSITION0", "a_POSITION0", "vec4", 4, 0))
-    body = ["    vec4 fx_position = a_POSITION0;", f"    gl_Position = {POSITION_FIXUP};"]
+    body = ["    vec4 fx_position = a_POSITION0;", f"    {position_fixup(interface, decls)}"]
     for location, (semantic, t) in enumerate(wanted.items(), start=1):
         glsl = glsl_type(t)
         decls.append(f"layout(location = {location}) in {glsl} a_{semantic};")

@@ -21,6 +21,7 @@ from fxcompat.content import MeshData, TextureData, build_vertex_channels
 from fxcompat.diagnostics import Code, DiagnosticSink, FxError
 from fxcompat.effect import Parameter, Pass, value_shape
 from fxcompat.glsl import PassGLSL
+from fxcompat.glsl.interface import HALF_PIXEL_UNIFORM
 from fxcompat.runtime import states as st
 from fxcompat.runtime.context import shared_context
 from fxcompat.source import Span
@@ -160,6 +161,9 @@ class EffectPass:
             texture = self.effect.gl_texture(binding.texture)
             texture.use(location=binding.unit)
             self._sampler(binding).use(location=binding.unit)
+        if self.glsl.interface.half_pixel_offset and HALF_PIXEL_UNIFORM in program:
+            _, _, width, height = self.effect.ctx.viewport
+            program[HALF_PIXEL_UNIFORM].value = (1.0 / width, 1.0 / height)
         st.apply_pass_states(self.effect.ctx, self.states)
 
     def _sampler(self, binding: Any) -> Any:
