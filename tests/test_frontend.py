@@ -119,9 +119,15 @@ CONVERSION_CASES = [
     ("m33 = m44;", ["X3206"]),
     ("s = i;", []),
     ("v4 = saturate(dot(v3, v3));", []),
+    ("i = s;", ["X3205"]),
+    ("i = 2.0;", []),
+    ("i = 2.5;", ["X3205"]),
+    ("s = d;", ["X3205"]),
+    ("d = s;", []),
+    ("i = v4;", ["X3206", "X3205"]),
 ]
 
-PRELUDE = "float4 v4; float3 v3; float4x4 m44; float3x3 m33; float s; int i;"
+PRELUDE = "float4 v4; float3 v3; float4x4 m44; float3x3 m33; float s; int i; double d;"
 
 
 @pytest.mark.parametrize("statement, warnings", CONVERSION_CASES)

@@ -49,6 +49,23 @@ from fxcompat.types import (
 )
 
 ERROR = Other("<error>")  # the type of an expression that already produced a diagnostic
+
+_FLOATING = (Kind.HALF, Kind.FLOAT, Kind.DOUBLE)
+
+
+def _loses_precision(expr: Any, src: Type, dst: Type) -> bool:
+    """fxc's X3205: a floating value made an integer, or a double made a float, implicitly.
+    A literal with an integral value (`int i = 2.0;`) loses nothing and is not warned about."""
+    numeric = Scalar | Vector | Matrix
+    if not (isinstance(src, numeric) and isinstance(dst, numeric)):
+        return False
+    to_integer = src.kind in _FLOATING and dst.kind in (Kind.INT, Kind.UINT)
+    narrowed = src.kind is Kind.DOUBLE and dst.kind in (Kind.FLOAT, Kind.HALF)
+    if isinstance(expr, ast.Literal) and float(expr.value).is_integer():
+        return False
+    return to_integer or narrowed
+
+
 _ARITHMETIC = {"+", "-", "*", "/", "%"}
 _COMPARISON = {"<", ">", "<=", ">=", "==", "!="}
 _LOGICAL = {"&&", "||"}
@@ -137,6 +154,13 @@ class Checker:
             self.sink.warn(
                 Code.IMPLICIT_TRUNCATION,
                 f"implicit truncation of {noun} type ('{src}' to '{dst}' in {what})",
+                expr.span,
+            )
+        if _loses_precision(expr, src, dst):
+            self.sink.warn(
+                Code.PRECISION_LOSS,
+                f"conversion from larger type to smaller, possible loss of data ('{src}' to "
+                f"'{dst}' in {what})",
                 expr.span,
             )
         return self.typed(ast.Convert(expr, str(dst), span=expr.span), dst)
