@@ -36,6 +36,7 @@ bench: setup
 		$$SUDO apt-get update -q && $$SUDO apt-get install -y -q spirv-cross; }
 	$(BIN)/python -m pip install -q -e '.[bench]'
 	$(BIN)/python bench/translate.py
+	$(BIN)/python bench/corpus.py
 	$(BIN)/python bench/frontend.py
 	$(BIN)/python bench/preprocess.py
 
