@@ -7,7 +7,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 SYSTEM_STAMP := $(VENV)/.system-packages
 # Debian packages: EGL + Mesa (llvmpipe) for headless OpenGL, glslangValidator for checking GLSL.
-APT_PACKAGES := libegl1 libegl-mesa0 libgl1-mesa-dri libgbm1 glslang-tools
+APT_PACKAGES := libegl1 libegl-mesa0 libgl1-mesa-dri libgbm1 glslang-tools spirv-cross
 
 DEMO_ARGS := render effects/NormalMap.fx --model models/sphere.obj \
 	--texture ColorMap=textures/brick_color.png --texture NormalMap=textures/brick_normal.png \

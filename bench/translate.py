@@ -11,7 +11,6 @@ Run with `make bench` (it installs spirv-cross when missing).
 
 from __future__ import annotations
 
-import re
 import shutil
 import statistics
 import subprocess
@@ -26,6 +25,7 @@ sys.path.insert(0, str(ROOT))
 
 from fxcompat.compiler import compile_effect  # noqa: E402
 from fxcompat.runtime import renderer_name, shared_context  # noqa: E402
+from tests.peer_translation import plain_hlsl  # noqa: E402
 
 EFFECT = ROOT / "effects" / "NormalMap.fx"
 ENTRIES = {"vert": "VertexShaderFunction", "frag": "PixelShaderFunction"}
@@ -49,14 +49,6 @@ def ours_in_process() -> dict[str, str]:
 def ours_as_command() -> None:
     subprocess.run([sys.executable, "-m", "fxcompat", "translate", str(EFFECT)],
                    check=True, capture_output=True, cwd=ROOT)  # fmt: skip
-
-
-def plain_hlsl(text: str) -> str:
-    """The effect without what only the FX framework understands (textures, sampler_state,
-    techniques), which the peer's HLSL front end rejects."""
-    text = re.sub(r"^texture2D \w+;\n", "", text, flags=re.M)
-    text = re.sub(r"\s*=\s*sampler_state\s*\{[^}]*\}", "", text)
-    return text[: text.index("\ntechnique")]
 
 
 def peer(work: Path) -> dict[str, str]:
