@@ -56,6 +56,10 @@ def _fxcompat_defect(reason: str) -> Any:
     return pytest.mark.xfail(strict=True, raises=AssertionError, reason=f"fxcompat: {reason}")
 
 
+def _driver_defect(reason: str) -> Any:
+    return pytest.mark.xfail(strict=True, raises=AssertionError, reason=f"llvmpipe: {reason}")
+
+
 CASES = [
     pytest.param("effects/NormalMap.fx", id="NormalMap"),
     *(
@@ -143,11 +147,9 @@ CASES = [
     pytest.param(
         "tests/corpus/decl/interpolation-modifiers.fx",
         id="decl/interpolation-modifiers",
-        marks=_fxcompat_defect(
-            "the `noperspective` (and `centroid`) modifiers of VSOutput's fields are dropped: "
-            "`ScreenCoord : TEXCOORD2` is interpolated with perspective correction, so "
-            "`input.ScreenCoord * 0.1` is off by up to 6e-4 (and llvmpipe's noperspective "
-            "interpolation, which only the peer uses, gives NaN at 15 corner pixels)"
+        marks=_driver_defect(
+            "a `noperspective` varying reads NaN at 15 corner pixels of this grid in both "
+            "translations (reproduced with a bare noperspective shader), which stops the comparison"
         ),
     ),
 ]

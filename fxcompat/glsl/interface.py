@@ -67,11 +67,11 @@ class Attribute:
 @dataclass(frozen=True, slots=True)
 class Varying:
     # A vertex-shader output carried to the pixel shader: semantic, GLSL name and type,
-    # whether it is not interpolated, and the HLSL type the vertex shader wrote.
+    # how it is interpolated, and the HLSL type the vertex shader wrote.
     semantic: str
     name: str
     glsl_type: str
-    flat: bool
+    qualifiers: str  # GLSL interpolation qualifiers with a trailing space ('flat '), or ''
     type: Type
 
 
@@ -124,20 +124,31 @@ class _Slot:
     access: str
     semantic: str
     type: Type
-    flat: bool = False
+    modifiers: frozenset[str] = frozenset()  # HLSL interpolation modifiers
 
 
-def _slots(root: str, t: Type, semantic: str | None, flat: bool = False) -> list[_Slot]:
+def _slots(
+    root: str, t: Type, semantic: str | None, modifiers: frozenset[str] = frozenset()
+) -> list[_Slot]:
     """Flatten a parameter or return value into per-semantic slots (structs recursively)."""
     if isinstance(t, Struct):
         out = []
         for f in t.fields:
-            nested_flat = flat or "nointerpolation" in f.modifiers
-            out += _slots(f"{root}.{f.name}", f.type, f.semantic or semantic, nested_flat)
+            nested = modifiers | frozenset(f.modifiers)
+            out += _slots(f"{root}.{f.name}", f.type, f.semantic or semantic, nested)
         return out
     if semantic is None:
         return []
-    return [_Slot(root, normalize_semantic(semantic), t, flat)]
+    return [_Slot(root, normalize_semantic(semantic), t, modifiers)]
+
+
+def _qualifiers(slot: _Slot) -> str:
+    """GLSL interpolation qualifiers for a varying. `linear` is GLSL's default; `sample` (per
+    sample) is the pixel centre on the single-sampled targets fxcompat renders."""
+    if "nointerpolation" in slot.modifiers or _is_integer(slot.type):
+        return "flat "
+    words = [w for w in ("noperspective", "centroid") if w in slot.modifiers]
+    return "".join(f"{w} " for w in words)
 
 
 def _converted(source: str, src: Type, dst: Type) -> str:
@@ -188,7 +199,7 @@ class EntryWrapper:
         for param, local in zip(self.info.params, self.locals, strict=True):
             if "out" in param.modifiers and "inout" not in param.modifiers:
                 continue
-            out += _slots(local, param.type, param.semantic)
+            out += _slots(local, param.type, param.semantic, frozenset(param.modifiers))
         return out
 
     def _outputs(self) -> list[_Slot]:
@@ -197,7 +208,7 @@ class EntryWrapper:
         slots = _slots("fx_result", self.info.return_type, self.info.decl.semantic)
         for param, local in zip(self.info.params, self.locals, strict=True):
             if "out" in param.modifiers or "inout" in param.modifiers:
-                slots += _slots(local, param.type, param.semantic)
+                slots += _slots(local, param.type, param.semantic, frozenset(param.modifiers))
         unique: dict[str, _Slot] = {}
         for slot in slots:
             if slot.semantic in unique:
@@ -267,10 +278,10 @@ class EntryWrapper:
                 wrote_position = True
                 continue
             name = f"v_{slot.semantic}"
-            flat = slot.flat or _is_integer(slot.type)
-            decls.append(f"{'flat ' if flat else ''}out {glsl_type(slot.type)} {name};")
+            qualifiers = _qualifiers(slot)
+            decls.append(f"{qualifiers}out {glsl_type(slot.type)} {name};")
             interface.varyings.append(
-                Varying(slot.semantic, name, glsl_type(slot.type), flat, slot.type)
+                Varying(slot.semantic, name, glsl_type(slot.type), qualifiers, slot.type)
             )
             lines.append(f"{name} = {slot.access};")
         if not wrote_position:
@@ -290,9 +301,7 @@ class EntryWrapper:
             if slot.semantic in varyings and slot.semantic not in declared:
                 declared.add(slot.semantic)
                 varying = varyings[slot.semantic]
-                decls.append(
-                    f"{'flat ' if varying.flat else ''}in {varying.glsl_type} {varying.name};"
-                )
+                decls.append(f"{varying.qualifiers}in {varying.glsl_type} {varying.name};")
             fills.append(f"{slot.access} = {source};")
         stores = [
             line for slot in self._outputs() if (line := self._pixel_output(slot, interface, decls))
@@ -368,19 +377,20 @@ def passthrough_vertex(pixel: FunctionInfo, interface: Interface) -> str:
     """GLSL for the vertex stage a pixel-shader-only pass gets (the way SpriteBatch feeds a
     post-process effect): every varying the pixel shader reads comes from an attribute."""
     slots = [s for p in pixel.params if "out" not in p.modifiers
-             for s in _slots(p.name, p.type, p.semantic)]  # fmt: skip
-    wanted = {s.semantic: s.type for s in slots if s.semantic not in _PIXEL_BUILTINS}
+             for s in _slots(p.name, p.type, p.semantic, frozenset(p.modifiers))]  # fmt: skip
+    wanted = {s.semantic: s for s in slots if s.semantic not in _PIXEL_BUILTINS}
     decls = ["layout(location = 0) in vec4 a_POSITION0;"]
     interface.attributes.append(Attribute("POSITION0", "a_POSITION0", "vec4", 4, 0))
     body = ["    vec4 fx_position = a_POSITION0;", f"    {position_fixup(interface, decls)}"]
-    for location, (semantic, t) in enumerate(wanted.items(), start=1):
+    for location, (semantic, slot) in enumerate(wanted.items(), start=1):
+        t, qualifiers = slot.type, _qualifiers(slot)
         glsl = glsl_type(t)
         decls.append(f"layout(location = {location}) in {glsl} a_{semantic};")
-        decls.append(f"out {glsl} v_{semantic};")
+        decls.append(f"{qualifiers}out {glsl} v_{semantic};")
         interface.attributes.append(
             Attribute(semantic, f"a_{semantic}", glsl, component_count(t), location)
         )
-        interface.varyings.append(Varying(semantic, f"v_{semantic}", glsl, False, t))
+        interface.varyings.append(Varying(semantic, f"v_{semantic}", glsl, qualifiers, t))
         body.append(f"    v_{semantic} = a_{semantic};")
     return "\n".join(["#version 330 core", "", *decls, "", "void main()", "{", *body, "}", ""])
 
@@ -391,8 +401,7 @@ def fixed_function_pixel(varyings: dict[str, Varying], interface: Interface) -> 
     decls = ["layout(location = 0) out vec4 o_COLOR0;"]
     value = "vec4(1.0)"
     if colour is not None:
-        flat = "flat " if colour.flat else ""
-        decls.insert(0, f"{flat}in {colour.glsl_type} {colour.name};")
+        decls.insert(0, f"{colour.qualifiers}in {colour.glsl_type} {colour.name};")
         value = _converted(colour.name, colour.type, FLOAT4)
     interface.outputs.append(FragmentOutput("COLOR0", "o_COLOR0", 0))
     lines = [

@@ -10,9 +10,9 @@ struct VSOutput
 };
 
 in vec2 v_TEXCOORD0;
-in vec2 v_TEXCOORD1;
+centroid in vec2 v_TEXCOORD1;
 flat in vec4 v_COLOR0;
-in vec2 v_TEXCOORD2;
+noperspective in vec2 v_TEXCOORD2;
 layout(location = 0) out vec4 o_COLOR0;
 
 #line 25 0

@@ -16,9 +16,9 @@ layout(location = 1) in vec2 a_TEXCOORD0;
 layout(location = 2) in vec2 a_TEXCOORD1;
 layout(location = 3) in vec4 a_COLOR0;
 out vec2 v_TEXCOORD0;
-out vec2 v_TEXCOORD1;
+centroid out vec2 v_TEXCOORD1;
 flat out vec4 v_COLOR0;
-out vec2 v_TEXCOORD2;
+noperspective out vec2 v_TEXCOORD2;
 
 #line 13 0
 VSOutput InterpVS(vec4 position, vec2 texCoord, vec2 lightmap, vec4 color)
