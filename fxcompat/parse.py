@@ -782,14 +782,15 @@ def _kept_children(rule: Rule) -> tuple[list[tuple[int, bool, int]], int]:
     return kept, pending + nones_before[len(expansion)]
 
 
-def _is_inlined(rule: Rule, kept: list[tuple[int, bool, int]], trailing_nones: int) -> bool:
+def _is_inlined(
+    rule: Rule, passes_single: bool, kept: list[tuple[int, bool, int]], trailing_nones: int
+) -> bool:
     """True when the rule needs no builder: a `_rule` (spliced into its parent) or a `?rule`
     alternative that always hands on its one child."""
     if rule.origin.name.startswith("_"):
         return True
     children = len(kept) + sum(nones for _, _, nones in kept) + trailing_nones
-    single = children == 1 and not any(splice for _, splice, _ in kept)
-    return bool(rule.options.expand1) and not rule.alias and single
+    return passes_single and children == 1 and not any(splice for _, splice, _ in kept)
 
 
 def _rule_callback(rule: Rule, method: Callable[[Any, list[Any]], Any] | None) -> Any:
@@ -801,7 +802,7 @@ def _rule_callback(rule: Rule, method: Callable[[Any, list[Any]], Any] | None) -
         # (assign -> conditional -> binary -> unary -> postfix -> primary).
         return lambda children: children[0]
     name = _rule_name(rule)
-    if method is None and not _is_inlined(rule, kept, trailing_nones):
+    if method is None and not _is_inlined(rule, passes_single, kept, trailing_nones):
         raise TypeError(f"ToAst has no builder for the grammar rule {name!r}")
 
     def reduce(children: list[Any]) -> _Reduced:

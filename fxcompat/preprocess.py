@@ -218,23 +218,22 @@ def _initial_macros(defines: Mapping[str, str]) -> dict[str, Macro]:
     """The predefined macros, then the caller's: `NAME` -> text, or `NAME(a, b)` -> body."""
     macros = {name: Macro(name, (), dynamic=name) for name in ("__FILE__", "__LINE__")}
     for name, value in {**PREDEFINED, **defines}.items():
-        if "(" in name:
-            macro = _function_like_define(name, value)
-            macros[macro.name] = macro
-            continue
-        if not _NAME_RE.fullmatch(name) or name == "defined":
+        function_like = "(" in name  # -D 'F(a,b)=...'
+        if not function_like and (not _NAME_RE.fullmatch(name) or name == "defined"):
             raise FxError.at(Code.OPTION, f"cannot define {name!r}: not a valid macro name")
         if len(value.splitlines()) > 1:
             raise FxError.at(Code.OPTION, f"the value of macro {name!r} must be a single line")
-        body = define_body(tokenize(_strip_line(value, False)[0]), name, None, None)
-        macros[name] = Macro(name, body, plain=is_plain(body))
+        if function_like:
+            macro = _function_like_define(name, value)
+        else:
+            body = define_body(tokenize(_strip_line(value, False)[0]), name, None, None)
+            macro = Macro(name, body, plain=is_plain(body))
+        macros[macro.name] = macro
     return macros
 
 
 def _function_like_define(head: str, value: str) -> Macro:
     """`-D "F(x)=x * 2"`: read as `#define F(x) x * 2` would be, errors located in the option."""
-    if len(value.splitlines()) > 1:
-        raise FxError.at(Code.OPTION, f"the value of macro {head!r} must be a single line")
     text = f"{head} {value}"  # the option as a #define line; the caret shows it as typed
     where = _Where(SourceFile("<command line>", f"{head}={value}"), 1, "<command line>", 1)
     try:

@@ -302,7 +302,7 @@ _VECTOR_COMPARE = {
 
 
 def lower_binary(expr: ast.BinaryOp, typed: TypedModule) -> Any:
-    """Operators whose GLSL spelling differs: vector comparisons, matrix `*`, float `%`."""
+    """Operators whose GLSL spelling differs: vector comparisons, matrix `*`, `%` and `/`."""
     operand = typed.type_of(expr.left)
     if isinstance(operand, Vector) and operand.size > 1 and expr.op in _VECTOR_COMPARE:
         return GlslCall(_VECTOR_COMPARE[expr.op], (expr.left, expr.right), span=expr.span)
@@ -314,20 +314,25 @@ def lower_binary(expr: ast.BinaryOp, typed: TypedModule) -> Any:
         return GlslCall(f"bvec{n}", (GlslOp(bits, left, right),), span=expr.span)
     if isinstance(operand, Matrix) and expr.op == "*":
         return GlslCall("matrixCompMult", (expr.left, expr.right), span=expr.span)
-    if expr.op == "%" and isinstance(operand, Scalar | Vector) and operand.kind.is_float:
-        return GlslCall("fx_fmod", (expr.left, expr.right), span=expr.span)
-    helper = _signed_int_helper(expr.op, operand)
+    helper = _division_helper(expr.op, operand)
     if helper is not None:
         return GlslCall(helper, (expr.left, expr.right), span=expr.span)
     return None
 
 
-def _signed_int_helper(op: str, operand: Type) -> str | None:
-    """fx_idiv / fx_imod for `/` and `%` (or `/=`, `%=`) on signed ints: GLSL leaves negative
-    operands undefined, HLSL truncates toward zero."""
-    if not (isinstance(operand, Scalar | Vector) and operand.kind is Kind.INT):
+# HLSL's `/` and `%` (and `/=`, `%=`) truncate toward zero, as C's do: GLSL's float `mod` floors,
+# and its int `/` and `%` are undefined for negative operands.
+_FLOAT_DIVISION = {"%": "fx_fmod", "%=": "fx_fmod"}
+_SIGNED_INT_DIVISION = {"/": "fx_idiv", "%": "fx_imod", "/=": "fx_idiv", "%=": "fx_imod"}
+
+
+def _division_helper(op: str, operand: Type) -> str | None:
+    """The fx_ helper that spells `op` on `operand` with HLSL's meaning, if GLSL's differs."""
+    if not isinstance(operand, Scalar | Vector):
         return None
-    return {"/": "fx_idiv", "%": "fx_imod", "/=": "fx_idiv", "%=": "fx_imod"}.get(op)
+    if operand.kind.is_float:
+        return _FLOAT_DIVISION.get(op)
+    return _SIGNED_INT_DIVISION.get(op) if operand.kind is Kind.INT else None
 
 
 def lower_assign(expr: ast.Assign, typed: TypedModule) -> Any:
@@ -341,9 +346,7 @@ def lower_assign(expr: ast.Assign, typed: TypedModule) -> Any:
     target = typed.type_of(expr.target)
     if expr.op == "*=" and isinstance(target, Matrix):
         return GlslOp("=", expr.target, GlslCall("matrixCompMult", (expr.target, expr.value)))
-    if expr.op == "%=" and isinstance(target, Scalar | Vector) and target.kind.is_float:
-        return GlslOp("=", expr.target, GlslCall("fx_fmod", (expr.target, expr.value)))
-    helper = _signed_int_helper(expr.op, target)
+    helper = _division_helper(expr.op, target)
     if helper is not None:
         return GlslOp("=", expr.target, GlslCall(helper, (expr.target, expr.value)))
     if expr.op == "=" and isinstance(expr.target, ast.Member):

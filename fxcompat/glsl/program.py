@@ -94,15 +94,17 @@ def _helper_lit(t: str) -> str:
     )
 
 
+# Each helper's text, made for every GLSL type it takes.
 HELPERS = {
-    "fx_saturate": _helper_saturate,
-    "fx_fmod": _helper_fmod,
-    "fx_clip": _helper_clip,
-    "fx_frexp": _helper_frexp,
-    "fx_lit": _helper_lit,
-    "fx_isfinite": _helper_isfinite,
+    "fx_saturate": (_helper_saturate, _GEN_TYPES),
+    "fx_fmod": (_helper_fmod, _GEN_TYPES),
+    "fx_clip": (_helper_clip, _GEN_TYPES),
+    "fx_frexp": (_helper_frexp, _GEN_TYPES),
+    "fx_lit": (_helper_lit, _GEN_TYPES),
+    "fx_isfinite": (_helper_isfinite, _GEN_TYPES),
+    "fx_idiv": (_helper_idiv, _GEN_INT_TYPES),
+    "fx_imod": (_helper_imod, _GEN_INT_TYPES),
 }
-INT_HELPERS = {"fx_idiv": _helper_idiv, "fx_imod": _helper_imod}
 TRUTH_HELPERS = {"fx_any": "any", "fx_all": "all"}
 
 
@@ -251,9 +253,8 @@ def _dim(t: Type) -> str:
 
 def helper_text(body: str) -> list[str]:
     """Definitions of the fx_ helpers `body` calls (overloads for every type they take)."""
-    lines = [make(t) for name, make in HELPERS.items() if f"{name}(" in body for t in _GEN_TYPES]
-    lines += [
-        make(t) for name, make in INT_HELPERS.items() if f"{name}(" in body for t in _GEN_INT_TYPES
+    lines = [
+        make(t) for name, (make, types) in HELPERS.items() if f"{name}(" in body for t in types
     ]
     for name, reduce in TRUTH_HELPERS.items():
         if f"{name}(" in body:
