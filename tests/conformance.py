@@ -114,45 +114,61 @@ def effect_text(body: str, stage: str, helpers: str = "") -> str:
 
 def evaluate(ctx: Any, body: str, stage: str, inputs: Inputs, helpers: str = "") -> Any:
     """Render the case; returns (samples, 4) float32 results, row i for input row i."""
-    compiled = compile_effect(SourceFile("conformance.fx", effect_text(body, stage, helpers)))
-    effect = Effect(compiled, ctx)
-    effect_pass = effect.current_technique.passes[0]
-    target = RenderTarget(ctx, (SIDE, SIDE), float32=True)
-    try:
-        target.clear((MISSING,) * 4)
-        ctx.viewport = (0, 0, SIDE, SIDE)
-        effect_pass.apply()
-        vao = _points(ctx, effect_pass, inputs)
-        vao.render(ctx.POINTS)
-        vao.release()
-        restore_default_states(ctx)
-        pixels = target.read()
-    finally:
-        target.release()
+    source = SourceFile("conformance.fx", effect_text(body, stage, helpers))
+    pixels = draw(ctx, source, _point_channels(inputs), ctx.POINTS)
     results = pixels.reshape(SIDE * SIDE, 4)
     assert not np.any(results == MISSING), "a sample's point was not drawn"
     return results
 
 
-def _points(ctx: Any, effect_pass: Any, inputs: Inputs) -> Any:
-    """A vertex array of one point per sample, at the centre of its pixel (row 0 = top)."""
+def _point_channels(inputs: Inputs) -> dict[str, Any]:
+    """One point per sample, at the centre of its pixel (row 0 = top), carrying a, b, c."""
     index = np.arange(SIDE * SIDE)
     x = (index % SIDE + 0.5) / SIDE * 2 - 1
     y = 1 - (index // SIDE + 0.5) / SIDE * 2  # D3D clip space: +y is the top row
     position = np.stack([x, y, np.zeros_like(x), np.ones_like(x)], axis=1)
-    channels = {
+    return {
         "POSITION0": position,
         "TEXCOORD0": inputs.a,
         "TEXCOORD1": inputs.b,
         "TEXCOORD2": inputs.c,
     }
-    content = []
-    for attribute in effect_pass.glsl.interface.attributes:
-        if attribute.name not in effect_pass.program:
-            continue  # the driver optimized an unused input away
-        data = np.ascontiguousarray(channels[attribute.semantic], dtype="f4")
-        content.append((ctx.buffer(data.tobytes()), "4f", attribute.name))
-    return ctx.vertex_array(effect_pass.program, content)
+
+
+def draw(
+    ctx: Any,
+    source: SourceFile,
+    channels: dict[str, Any],
+    primitive: int,
+    half_pixel_offset: bool = False,
+) -> Any:
+    """Compile `source`, draw `channels` (float4 vertex data by semantic) as `primitive` with
+    its first pass into a SIDE x SIDE RGBA32F target cleared to MISSING; (SIDE, SIDE, 4)."""
+    compiled = compile_effect(source, half_pixel_offset=half_pixel_offset)
+    effect_pass = Effect(compiled, ctx).current_technique.passes[0]
+    program = effect_pass.program
+    target = RenderTarget(ctx, (SIDE, SIDE), float32=True)
+    buffers = []
+    try:
+        target.clear((MISSING,) * 4)
+        ctx.viewport = (0, 0, SIDE, SIDE)
+        effect_pass.apply()
+        content = []
+        for attribute in effect_pass.glsl.interface.attributes:
+            if attribute.name not in program:
+                continue  # the driver optimized an unused input away
+            data = np.ascontiguousarray(channels[attribute.semantic], dtype="f4")
+            buffers.append(ctx.buffer(data.tobytes()))
+            content.append((buffers[-1], "4f", attribute.name))
+        vao = ctx.vertex_array(program, content)
+        vao.render(primitive)
+        vao.release()
+        restore_default_states(ctx)
+        return target.read()
+    finally:
+        for buffer in buffers:
+            buffer.release()
+        target.release()
 
 
 _QUAD_EFFECT = """\
@@ -191,8 +207,6 @@ def evaluate_quad(
     `input.P` = the D3D pixel coordinates (x right, y down) interpolated, `vpos` and `face`.
     `clockwise`: D3D's front-facing winding, else the back face is drawn. (SIDE, SIDE, 4)."""
     source = SourceFile("quad.fx", _QUAD_EFFECT.format(result=result))
-    compiled = compile_effect(source, half_pixel_offset=half_pixel_offset)
-    effect_pass = Effect(compiled, ctx).current_technique.passes[0]
     # Corners in D3D clip space (+y up) and the pixel coordinates there (+y down).
     corners = np.array([[-1, 1], [1, 1], [1, -1], [-1, -1]], dtype=np.float64)
     position = np.column_stack([corners, np.zeros(4), np.ones(4)])
@@ -200,20 +214,4 @@ def evaluate_quad(
     coordinates = np.column_stack([pixel, np.zeros((4, 2))])
     order = [0, 1, 2, 0, 2, 3] if clockwise else [0, 2, 1, 0, 3, 2]
     channels = {"POSITION0": position[order], "TEXCOORD0": coordinates[order]}
-    target = RenderTarget(ctx, (SIDE, SIDE), float32=True)
-    try:
-        target.clear((MISSING,) * 4)
-        ctx.viewport = (0, 0, SIDE, SIDE)
-        effect_pass.apply()
-        content = [
-            (ctx.buffer(np.ascontiguousarray(channels[a.semantic], "f4").tobytes()), "4f", a.name)
-            for a in effect_pass.glsl.interface.attributes
-            if a.name in effect_pass.program
-        ]
-        vao = ctx.vertex_array(effect_pass.program, content)
-        vao.render(ctx.TRIANGLES)
-        vao.release()
-        restore_default_states(ctx)
-        return target.read()
-    finally:
-        target.release()
+    return draw(ctx, source, channels, ctx.TRIANGLES, half_pixel_offset)

@@ -24,6 +24,7 @@ import numpy.typing as npt
 
 from fxcompat.effect import EffectModel, value_shape
 from fxcompat.glsl import PassGLSL
+from fxcompat.runtime.render import RenderTarget
 from fxcompat.runtime.states import restore_default_states
 from fxcompat.types import Array, Kind, Matrix, Sampler, Texture, Type, kind_of
 
@@ -450,18 +451,14 @@ def render(ctx: Any, program: Any, bindings: Bindings, grid: VertexGrid) -> Floa
     """(height, width, 4) float32 pixels of the grid drawn by `program` without depth test,
     culling or blending; SENTINEL where nothing was drawn."""
     gl = _Resources()
-    previous = ctx.detect_framebuffer()
+    target = RenderTarget(ctx, SIZE, float32=True)
     try:
-        color = gl.keep(ctx.renderbuffer(SIZE, 4, dtype="f4"))
-        framebuffer = gl.keep(ctx.framebuffer(color_attachments=[color]))
-        framebuffer.use()
-        framebuffer.clear(SENTINEL, SENTINEL, SENTINEL, SENTINEL)
+        target.clear((SENTINEL,) * 4)
         ctx.viewport = (0, 0, *SIZE)
         ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE | moderngl.BLEND)
         _vertex_array(ctx, program, bindings, grid, gl).render(moderngl.TRIANGLES)
-        data = framebuffer.read(components=4, dtype="f4")
-        return np.frombuffer(data, dtype="f4").reshape(SIZE[1], SIZE[0], 4).copy()
+        return target.read()
     finally:
-        previous.use()
+        target.release()
         gl.release()
         restore_default_states(ctx)  # what every other test of the session context expects
