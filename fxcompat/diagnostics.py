@@ -44,6 +44,7 @@ class Code(enum.StrEnum):
     RECURSION = "X3500"
     UNKNOWN_ENTRY = "X3501"
     BAD_SEMANTIC = "X4502"
+    WRONG_STAGE = "X4532"
     IMPLICIT_TRUNCATION = "X3206"
     PRECISION_LOSS = "X3205"
     UNUSED_PARAMETER_OPTIMIZED = "X4717"
@@ -120,9 +121,14 @@ class DiagnosticSink:
 
     def __init__(self) -> None:
         self.items: list[Diagnostic] = []
+        self._seen: set[tuple[Severity, Code, str, str]] = set()
 
     def add(self, diagnostic: Diagnostic) -> None:
-        self.items.append(diagnostic)
+        # One message once: a vertex shader shared by several passes is checked per pass.
+        key = (diagnostic.severity, diagnostic.code, diagnostic.message, str(diagnostic.span))
+        if key not in self._seen:
+            self._seen.add(key)
+            self.items.append(diagnostic)
 
     def error(self, code: Code, message: str, span: Span | None = None) -> None:
         self.add(error(code, message, span))

@@ -9,15 +9,18 @@ from fxcompat.content.mesh import MeshData, build_vertex_channels, generate_norm
 from fxcompat.content.primitives import torus, uv_sphere, write_obj, y_up
 from fxcompat.content.tangents import TangentFrames, tangent_frames
 from fxcompat.content.textures import (
+    CUBE_FACES,
     TextureData,
     encode_normal_map,
     generate_mipmaps,
     height_to_normal_map,
     load_texture,
+    make_texture,
 )
 from fxcompat.content.tol import tol
 
 __all__ = [
+    "CUBE_FACES",
     "MeshData",
     "TangentFrames",
     "TextureData",
@@ -28,6 +31,7 @@ __all__ = [
     "height_to_normal_map",
     "load_model",
     "load_texture",
+    "make_texture",
     "tangent_frames",
     "tol",
     "torus",

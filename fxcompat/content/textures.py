@@ -24,28 +24,92 @@ F64 = NDArray[np.float64]
 GREEN_CONVENTIONS = ("directx", "opengl")
 
 
+# A texture's dimension, as HLSL spells it (texture1D ... textureCUBE), and the axes of one of
+# its levels that are image axes: each mip level halves those.
+DIMENSIONS = ("1D", "2D", "3D", "CUBE")
+_MIP_AXES = {"1D": (1,), "2D": (0, 1), "3D": (0, 1, 2), "CUBE": (1, 2)}
+_LEVEL_SHAPE = {"1D": "(1, w, 4)", "2D": "(h, w, 4)", "3D": "(d, h, w, 4)", "CUBE": "(6, s, s, 4)"}
+CUBE_FACES = ("+X", "-X", "+Y", "-Y", "+Z", "-Z")
+
+
 @dataclass(frozen=True, slots=True, eq=False)
 class TextureData:
-    # levels: the mip chain, each (h, w, 4) uint8 RGBA with row 0 the top row of the image;
-    # level 0 is full size and each next level half the size (rounded down, at least 1).
+    # levels: the mip chain, level 0 first, each uint8 RGBA with row 0 the top row (v = 0):
+    #   2D (h, w, 4); 1D (1, w, 4); 3D (d, h, w, 4) with slice 0 at w = 0;
+    #   CUBE (6, s, s, 4), faces in CUBE_FACES order (D3DCUBEMAP_FACES and GL's order).
+    # Each level after the first halves the image axes of the one before (rounded down, at
+    # least 1), as D3D and GL lay out a mip chain.
     # name: what messages call the texture (the file name for a loaded one).
     levels: tuple[U8, ...]
     name: str = field(default="texture")
+    dimension: str = field(default="2D")
 
     def __post_init__(self) -> None:
+        if self.dimension not in DIMENSIONS:
+            raise ValueError(f"dimension must be one of {DIMENSIONS}, not {self.dimension!r}")
         if not self.levels:
             raise ValueError("TextureData needs at least one level")
-        for level in self.levels:
-            if level.dtype != np.uint8 or level.ndim != 3 or level.shape[2] != 4:
-                raise ValueError(f"texture levels must be (h, w, 4) uint8, got {level.shape}")
+        for index, level in enumerate(self.levels):
+            self._check_level(level)
+            if index and level.shape != _halved(self.levels[index - 1].shape, self.dimension):
+                raise ValueError(
+                    f"mip level {index} is {level.shape[:-1]}, not half of level {index - 1}"
+                )
+
+    def _check_level(self, level: U8) -> None:
+        shape = _LEVEL_SHAPE[self.dimension]
+        ndim = 4 if self.dimension in ("3D", "CUBE") else 3
+        if level.dtype != np.uint8 or level.ndim != ndim or level.shape[-1] != 4:
+            raise ValueError(f"{self.dimension} texture levels must be {shape} uint8, "
+                             f"got {level.shape} {level.dtype}")  # fmt: skip
+        if min(level.shape) == 0:
+            raise ValueError("texture levels must not be empty")
+        if self.dimension == "1D" and level.shape[0] != 1:
+            raise ValueError(f"1D texture levels must be (1, w, 4), got {level.shape}")
+        if self.dimension == "CUBE" and (level.shape[0] != 6 or level.shape[1] != level.shape[2]):
+            raise ValueError(f"cube texture levels must be six square faces, got {level.shape}")
 
     @property
     def width(self) -> int:
-        return int(self.levels[0].shape[1])
+        return int(self.levels[0].shape[-2])
 
     @property
     def height(self) -> int:
-        return int(self.levels[0].shape[0])
+        return int(self.levels[0].shape[-3])
+
+    @property
+    def depth(self) -> int:
+        """Slices of a 3D texture (1 for the others)."""
+        return int(self.levels[0].shape[0]) if self.dimension == "3D" else 1
+
+
+def _halved(shape: tuple[int, ...], dimension: str) -> tuple[int, ...]:
+    axes = _MIP_AXES[dimension]
+    return tuple(max(1, n // 2) if axis in axes else n for axis, n in enumerate(shape))
+
+
+def make_texture(
+    pixels: ArrayLike,
+    dimension: str = "2D",
+    *,
+    generate_mipmaps: bool = True,
+    name: str = "texture",
+) -> TextureData:
+    """A texture from level-0 pixels: (w, 4) or (1, w, 4) for 1D, (h, w, 4) for 2D,
+    (d, h, w, 4) for 3D, (6, s, s, 4) faces +X -X +Y -Y +Z -Z for a cube; uint8 RGBA.
+
+    >>> make_texture(np.zeros((8, 8, 8, 4), np.uint8), "3D").levels[1].shape
+    (4, 4, 4, 4)
+    """
+    base = np.asarray(pixels)
+    if dimension == "1D" and base.ndim == 2:
+        base = base[None]
+    if base.dtype != np.uint8:
+        raise ValueError(f"texture pixels must be uint8, got {base.dtype}")
+    first = TextureData((np.array(base, copy=True),), name, dimension)
+    if not generate_mipmaps:
+        return first
+    return TextureData(_mip_chain(first.levels[0], dimension), name, dimension)
 
 
 def load_texture(path: str | PathLike[str], *, generate_mipmaps: bool = True) -> TextureData:
@@ -69,7 +133,7 @@ def load_texture(path: str | PathLike[str], *, generate_mipmaps: bool = True) ->
     if not file.is_file():
         raise FxError.at(Code.TEXTURE, f"cannot load texture {shown!r}: no such file")
     rgba = _read_rgba(file, shown)
-    levels = _mip_chain(rgba) if generate_mipmaps else (rgba,)
+    levels = _mip_chain(rgba, "2D") if generate_mipmaps else (rgba,)
     return TextureData(levels=levels, name=file.name)
 
 
@@ -97,39 +161,38 @@ def _read_rgba(file: Path, shown: str) -> U8:
 # --- mipmaps -----------------------------------------------------------------------------------
 
 
-def generate_mipmaps(rgba: ArrayLike) -> tuple[U8, ...]:
-    """The mip chain of an RGBA image, level 0 first, down to 1x1.
+def generate_mipmaps(rgba: ArrayLike, dimension: str = "2D") -> tuple[U8, ...]:
+    """The mip chain of a texture's level 0, level 0 first, down to one texel.
 
-    Each level is (max(1, h // 2), max(1, w // 2)) of the one before, as in D3D. A pixel of the
+    Each level halves the image axes of the one before (rounded down, at least 1), as in D3D:
+    width and height, and depth for a 3D texture; a cube's six faces each. A texel of the
     smaller level is the area average (a box filter in float64) of the part of the larger level
     it covers, so odd sizes are filtered exactly: going from 5 to 2 columns, each new pixel
     averages 2.5 old ones. Channels are filtered independently on their stored values (no
     premultiplication or sRGB decoding, as XNA's content pipeline does) and rounded to nearest.
 
     Args:
-        rgba: (h, w, 4) uint8 image, row 0 the top row.
+        rgba: level 0 as uint8 in `TextureData`'s layout for `dimension` ((h, w, 4) for 2D).
+        dimension: "1D", "2D", "3D" or "CUBE".
 
     Returns:
-        Tuple of (h_k, w_k, 4) uint8 levels; level 0 is a copy of `rgba`.
+        Tuple of levels; level 0 is a copy of `rgba`.
 
     >>> [level.shape[:2] for level in generate_mipmaps(np.zeros((3, 5, 4), np.uint8))]
     [(3, 5), (1, 2), (1, 1)]
     """
-    image = np.asarray(rgba)
-    if image.dtype != np.uint8 or image.ndim != 3 or image.shape[2] != 4:
-        raise ValueError(f"rgba must be an (h, w, 4) uint8 array, got {image.shape} {image.dtype}")
-    if image.shape[0] == 0 or image.shape[1] == 0:
-        raise ValueError("rgba must not be empty")
-    return _mip_chain(image)
+    return make_texture(rgba, dimension).levels
 
 
-def _mip_chain(rgba: U8) -> tuple[U8, ...]:
+def _mip_chain(base: U8, dimension: str) -> tuple[U8, ...]:
     """Level 0 (a copy) and every smaller level, each box-filtered from the level above it."""
-    levels = [np.array(rgba, dtype=np.uint8, copy=True)]
-    current = rgba.astype(np.float64)
-    while current.shape[0] > 1 or current.shape[1] > 1:
+    axes = _MIP_AXES[dimension]
+    levels = [np.array(base, dtype=np.uint8, copy=True)]
+    current = base.astype(np.float64)
+    while any(current.shape[axis] > 1 for axis in axes):
         # Filtering the float level keeps rounding from accumulating down the chain.
-        current = _halve_axis(_halve_axis(current, 0), 1)
+        for axis in axes:
+            current = _halve_axis(current, axis)
         levels.append(np.clip(np.rint(current), 0, 255).astype(np.uint8))
     return tuple(levels)
 

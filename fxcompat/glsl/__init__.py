@@ -26,11 +26,13 @@ from fxcompat.glsl.interface import (
 )
 from fxcompat.glsl.lower import combined_sampler_name
 from fxcompat.glsl.program import (
+    check_stage_calls,
     choose_names,
     combined_sampler_text,
     global_text,
     helper_text,
     reachable,
+    sampled_dimension,
     stage_text,
     struct_text,
 )
@@ -147,6 +149,7 @@ def _stage(
 ) -> tuple[str, Naming]:
     typed: TypedModule = model.typed
     parts = reachable(typed, info)
+    check_stage_calls(parts, typed, "vs" if varyings is None else "ps", sink)
     naming = choose_names(parts, typed)
     generator = GLSL330(typed, naming, file_ids)
     functions = [generator.function(f) for f in parts.functions]
@@ -195,7 +198,10 @@ def _record_uniforms(
             state = model.samplers.get(symbol.name)
             texture = state.texture if state else None
             unit = len(interface.samplers)
-            interface.samplers.append(SamplerBinding(symbol.name, glsl_name, texture, unit))
+            binding = SamplerBinding(
+                symbol.name, glsl_name, texture, unit, sampled_dimension(symbol.type)
+            )
+            interface.samplers.append(binding)
         else:
             interface.uniforms.append(Uniform(symbol.name, glsl_name, symbol.type))
 
@@ -209,7 +215,10 @@ def _record_texture_pairs(
             continue
         glsl_name = combined_sampler_name(naming.symbol(texture), naming.symbol(sampler))
         unit = len(interface.samplers)
-        interface.samplers.append(SamplerBinding(sampler.name, glsl_name, texture.name, unit))
+        binding = SamplerBinding(
+            sampler.name, glsl_name, texture.name, unit, sampled_dimension(texture.type)
+        )
+        interface.samplers.append(binding)
 
 
 def _holds_struct(t: Type) -> bool:

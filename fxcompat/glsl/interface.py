@@ -93,11 +93,13 @@ class Uniform:
 @dataclass(frozen=True, slots=True)
 class SamplerBinding:
     # A sampler uniform: the HLSL sampler, its GLSL name, the texture parameter it reads
-    # (from `Texture = <Name>`), and the texture unit the runtime binds.
+    # (from `Texture = <Name>`), the texture unit the runtime binds, and the dimension it
+    # samples ("1D", "2D", "3D", "CUBE"; an untyped `sampler` is settled by its tex* calls).
     sampler: str
     glsl_name: str
     texture: str | None
     unit: int
+    dimension: str = "2D"
 
 
 @dataclass

@@ -101,7 +101,7 @@ _SCALAR_GLSL = {
 _VECTOR_PREFIX = {Kind.BOOL: "b", Kind.INT: "i", Kind.UINT: "u"}
 _SAMPLER_GLSL = {
     "": "sampler2D",
-    "1D": "sampler1D",
+    "1D": "sampler2D",  # one texel high: see typecheck.intrinsics.TEXTURE_DIMENSIONS
     "2D": "sampler2D",
     "3D": "sampler3D",
     "CUBE": "samplerCube",
@@ -284,9 +284,13 @@ def lower_method(expr: ast.MethodCall, typed: TypedModule, names: dict[int, str]
     combined = combined_sampler_name(
         names.get(id(texture), texture.name), names.get(id(sampler), sampler.name)
     )
-    return GlslCall(
-        _METHOD_GLSL[expr.name], (GlslLiteral(combined), *expr.args[1:]), span=expr.span
-    )
+    args: list[Any] = list(expr.args[1:])
+    if isinstance(texture.type, Texture) and texture.type.dim == "1D":
+        # A 1D texture is one texel high (typecheck.intrinsics.TEXTURE_DIMENSIONS).
+        args[0] = GlslTemplate("vec2({0}, 0.5)", (args[0],))
+        if expr.name == "SampleGrad":
+            args[1:] = [GlslTemplate("vec2({0}, 0.0)", (g,)) for g in args[1:]]
+    return GlslCall(_METHOD_GLSL[expr.name], (GlslLiteral(combined), *args), span=expr.span)
 
 
 # ---- operators and members -------------------------------------------------------------------

@@ -12,10 +12,12 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from fxcompat import ast
+from fxcompat.diagnostics import Code, DiagnosticSink
 from fxcompat.glsl.generator import GLSL330, Naming
 from fxcompat.glsl.lower import array_suffix, combined_sampler_name, glsl_type
 from fxcompat.glsl.names import needs_rename, safe_name
-from fxcompat.typecheck import FunctionInfo, SymbolKind, TypedModule, UserCall
+from fxcompat.typecheck import FunctionInfo, IntrinsicCall, SymbolKind, TypedModule, UserCall
+from fxcompat.typecheck.intrinsics import TEXTURE_DIMENSIONS
 from fxcompat.typecheck.scope import Symbol
 from fxcompat.types import Array, Sampler, Struct, Texture, Type
 
@@ -108,6 +110,31 @@ HELPERS = {
 TRUTH_HELPERS = {"fx_any": "any", "fx_all": "all"}
 
 
+def _texture_helpers() -> dict[str, str]:
+    """`fx_tex2Dlod(s, t)` and the other float4 texture forms, one GLSL function each.
+
+    D3D9 packs the lod or bias into w and divides by w for proj; a helper reads its argument
+    once where an inline template would repeat it (and evaluate it twice).
+    """
+    helpers = {}
+    for dim, d in TEXTURE_DIMENSIONS.items():
+        sampler = glsl_type(Sampler(dim))
+        coord = d.coord.format(f"t.{d.swizzle}")
+        projected = d.coord.format(f"t.{d.swizzle} / t.w")
+        bodies = {
+            "lod": f"textureLod(s, {coord}, t.w)",
+            "bias": f"texture(s, {coord}, t.w)",
+            "proj": f"texture(s, {projected})",
+        }
+        for form, body in bodies.items():
+            name = f"fx_tex{dim}{form}"
+            helpers[name] = f"vec4 {name}({sampler} s, vec4 t) {{ return {body}; }}"
+    return helpers
+
+
+TEXTURE_HELPERS = _texture_helpers()
+
+
 @dataclass
 class StageParts:
     """The reachable pieces of one stage, in module order."""
@@ -156,6 +183,50 @@ def reachable(typed: TypedModule, entry: FunctionInfo) -> StageParts:
     parts.globals.sort(key=lambda s: order.get(s.name, 0))
     parts.structs = _structs_used(parts, typed)
     return parts
+
+
+# D3D10 texture methods that take their level of detail from screen-space derivatives.
+_PIXEL_ONLY_METHODS = {"Sample": "SampleLevel", "SampleBias": "SampleLevel"}
+
+
+def check_stage_calls(
+    parts: StageParts, typed: TypedModule, stage: str, sink: DiagnosticSink
+) -> None:
+    """Report calls that `stage` ('vs' or 'ps') cannot make: a vertex shader has no pixel
+    neighbours, so no derivatives, no implicit-lod texture reads and no `clip`."""
+    for info in parts.functions:
+        for node in ast.walk(info.decl):
+            refused = _refused_call(node, typed, stage)
+            if refused is None:
+                continue
+            name, instead = refused
+            why = (
+                "discards the pixel being shaded"
+                if name == "clip"
+                else "needs screen-space derivatives"
+            )
+            hint = f"; use {instead}, which takes the level of detail explicitly" if instead else ""
+            message = (
+                f"{name!r} {why}, so only a pixel shader can call it; the vertex shader calls "
+                f"it in {info.decl.name!r}{hint}"
+            )
+            sink.error(Code.WRONG_STAGE, message, node.span)
+
+
+def _refused_call(node: Any, typed: TypedModule, stage: str) -> tuple[str, str | None] | None:
+    """(the intrinsic or method, its explicit-lod alternative) when `stage` cannot call it."""
+    if isinstance(node, ast.MethodCall) and stage == "vs" and node.name in _PIXEL_ONLY_METHODS:
+        return node.name, _PIXEL_ONLY_METHODS[node.name]
+    if not isinstance(node, ast.Call):
+        return None
+    target = typed.call_target(node)
+    if not isinstance(target, IntrinsicCall):
+        return None
+    if stage in (target.match.stages or target.intrinsic.stages):
+        return None
+    name = target.intrinsic.name
+    family = name.removesuffix("bias").removesuffix("proj")
+    return name, (f"{family}lod" if family.startswith("tex") else None)
 
 
 def _structs_used(parts: StageParts, typed: TypedModule) -> list[Struct]:
@@ -243,12 +314,14 @@ def combined_sampler_text(pairs: list[tuple[Symbol, Symbol]], naming: Naming) ->
     lines = []
     for texture, sampler in pairs:
         name = combined_sampler_name(naming.symbol(texture), naming.symbol(sampler))
-        lines.append(f"uniform {glsl_type(Sampler(_dim(texture.type)))} {name};")
+        lines.append(f"uniform {glsl_type(Sampler(sampled_dimension(texture.type)))} {name};")
     return lines
 
 
-def _dim(t: Type) -> str:
-    return t.dim if isinstance(t, Texture) else "2D"
+def sampled_dimension(t: Type) -> str:
+    """The dimension a sampler or texture type samples; untyped and D3D10 states read 2D."""
+    dim = t.dim if isinstance(t, Sampler | Texture) else ""
+    return dim if dim in TEXTURE_DIMENSIONS else "2D"
 
 
 def helper_text(body: str) -> list[str]:
@@ -259,6 +332,7 @@ def helper_text(body: str) -> list[str]:
     for name, reduce in TRUTH_HELPERS.items():
         if f"{name}(" in body:
             lines += _truth(name, reduce)
+    lines += [text for name, text in TEXTURE_HELPERS.items() if f"{name}(" in body]
     return [line for line in lines if line]
 
 

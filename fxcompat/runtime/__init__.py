@@ -6,9 +6,9 @@ from fxcompat.runtime.effect import (
     EffectParameter,
     EffectPass,
     EffectTechnique,
-    upload_texture,
 )
 from fxcompat.runtime.render import CORNFLOWER_BLUE, RenderTarget, render_effect
+from fxcompat.runtime.textures import upload_texture
 
 __all__ = [
     "CORNFLOWER_BLUE",

@@ -24,6 +24,7 @@ from fxcompat.glsl import PassGLSL
 from fxcompat.glsl.interface import HALF_PIXEL_UNIFORM
 from fxcompat.runtime import states as st
 from fxcompat.runtime.context import shared_context
+from fxcompat.runtime.textures import check_dimension, upload_texture
 from fxcompat.source import Span
 from fxcompat.types import Array, Kind, Sampler, Texture, kind_of
 
@@ -64,6 +65,8 @@ class EffectParameter:
                 raise FxError.at(
                     Code.PARAMETER, f"{self.name!r} expects a texture, not {type(value).__name__}"
                 )
+            if value is not None and t.dim:  # texture2D, textureCUBE...: checked now
+                check_dimension(value, t.dim, self.name)
             self._value = value
         else:
             self._value = self._checked_array(value)
@@ -158,7 +161,7 @@ class EffectPass:
         for binding in self.glsl.interface.samplers:
             if binding.glsl_name in program:
                 program[binding.glsl_name].value = binding.unit
-            texture = self.effect.gl_texture(binding.texture)
+            texture = self.effect.gl_texture(binding.texture, binding.dimension)
             texture.use(location=binding.unit)
             self._sampler(binding).use(location=binding.unit)
         if self.glsl.interface.half_pixel_offset and HALF_PIXEL_UNIFORM in program:
@@ -246,7 +249,7 @@ class Effect:
         )
         self.techniques = TechniqueCollection([self._technique(t) for t in self.model.techniques])
         self.current_technique = self.techniques[0]
-        self._textures: dict[str, tuple[int, Any]] = {}
+        self._textures: dict[tuple[str, str], tuple[int, Any]] = {}
 
     def _technique(self, technique: Any) -> EffectTechnique:
         passes = [
@@ -269,16 +272,21 @@ class Effect:
                 found += p.warnings.items
         return found
 
-    def gl_texture(self, name: str | None) -> Any:
-        """The GL texture of texture parameter `name`; unset textures sample opaque black."""
+    def gl_texture(self, name: str | None, dimension: str = "2D") -> Any:
+        """The GL texture of texture parameter `name` for a sampler of `dimension` ("1D",
+        "2D", "3D", "CUBE"); unset textures sample opaque black."""
         parameter = self.parameters[name] if name and name in self.parameters else None
         data = parameter.value if parameter else None
         version = parameter.version if parameter else -1
-        key = name or ""
+        key = (name or "", dimension)
         cached = self._textures.get(key)
         if cached is not None and cached[0] == version:
             return cached[1]
-        texture = upload_texture(self.ctx, data)
+        if data is not None:
+            check_dimension(data, dimension, name or "")
+        texture = upload_texture(self.ctx, data, dimension)
+        if cached is not None:
+            cached[1].release()
         self._textures[key] = (version, texture)
         return texture
 
@@ -298,22 +306,6 @@ class Effect:
         for parameter in self.parameters:
             twin.parameters[parameter.name]._value = parameter._value
         return twin
-
-
-_BLACK = np.array([[[0, 0, 0, 255]]], dtype=np.uint8)
-
-
-def upload_texture(ctx: Any, data: TextureData | None) -> Any:
-    """A GL 2D texture with every mip level of `data` (row 0 = top, as uploaded by D3D)."""
-    levels = data.levels if data is not None else (_BLACK,)
-    base = levels[0]
-    texture = ctx.texture((base.shape[1], base.shape[0]), 4, np.ascontiguousarray(base).tobytes())
-    # Sets the base and max level too, so a texture with fewer levels than a full chain is
-    # complete (GL samples an incomplete texture as black under a mipmap filter).
-    texture.build_mipmaps(0, len(levels) - 1)
-    for index, level in enumerate(levels[1:], start=1):
-        texture.write(np.ascontiguousarray(level).tobytes(), level=index)
-    return texture
 
 
 def _uniform_bytes(parameter: EffectParameter) -> bytes:

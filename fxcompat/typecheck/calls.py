@@ -39,6 +39,7 @@ class Match:
     cost: int = 0
     truncated: bool = False
     glsl: str | None = None  # the matched overload's own template, if it has one
+    stages: tuple[str, ...] | None = None  # the matched overload's own stages, if it has them
 
 
 class NoMatch(Exception):
@@ -81,7 +82,7 @@ def _match_overload(overload: Overload, args: Sequence[Type]) -> Match:
         truncated |= conversion.loss is Loss.TRUNCATE
         cost += conversion.loss is not Loss.NONE
     result = _result_type(overload.returns, unified)
-    return Match(params, result, cost, truncated, overload.glsl)
+    return Match(params, result, cost, truncated, overload.glsl, overload.stages)
 
 
 def _unify_generic(overload: Overload, args: Sequence[Type]) -> dict[str, Numeric]:

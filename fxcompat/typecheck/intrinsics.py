@@ -21,13 +21,21 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+# Where an intrinsic may be called. Those that read screen-space derivatives (ddx, clip, a
+# texture read with an implicit lod) exist in pixel shaders only, as in fxc: a vertex shader
+# has no neighbouring pixels. Explicit lods and gradients work in both stages.
+PIXEL_ONLY = ("ps",)
+BOTH_STAGES = ("vs", "ps")
+
 
 @dataclass(frozen=True, slots=True)
 class Overload:
     # glsl: this overload's own template, where it differs from the intrinsic's.
+    # stages: where this overload may be called, where it differs from the intrinsic's.
     params: tuple[str, ...]
     returns: str
     glsl: str | None = None
+    stages: tuple[str, ...] | None = None
 
 
 @dataclass(frozen=True, slots=True)
@@ -39,7 +47,7 @@ class Intrinsic:
     overloads: tuple[Overload, ...]
     glsl: str
     special: str | None = None
-    stages: tuple[str, ...] = ("vs", "ps")
+    stages: tuple[str, ...] = BOTH_STAGES
 
 
 def _one(name: str, params: str, returns: str, glsl: str, **extra: object) -> Intrinsic:
@@ -108,49 +116,70 @@ _ENTRIES = [
     _one("mul", "T T", "T", "", special="mul"),
     _one("transpose", "T", "T", "transpose({0})", special="transpose"),
     _one("determinant", "T", "S", "determinant({0})", special="determinant"),
-    # ---- textures (D3D9 combined samplers)
-    _one("tex1D", "sampler1D float", "float4", "texture({0}, {1})", stages=("ps",)),
-    _many(
-        "tex2D",
-        ("sampler2D float2", "float4", "texture({0}, {1})"),
-        ("sampler2D float2 float2 float2", "float4", "textureGrad({0}, {1}, {2}, {3})"),
-        stages=("ps",),
-    ),
-    _one("tex3D", "sampler3D float3", "float4", "texture({0}, {1})", stages=("ps",)),
-    _one("texCUBE", "samplerCUBE float3", "float4", "texture({0}, {1})", stages=("ps",)),
-    _one("tex2Dlod", "sampler2D float4", "float4", "textureLod({0}, {1}.xy, {1}.w)"),
-    _one("tex1Dlod", "sampler1D float4", "float4", "textureLod({0}, {1}.x, {1}.w)"),
-    _one("tex3Dlod", "sampler3D float4", "float4", "textureLod({0}, {1}.xyz, {1}.w)"),
-    _one("tex1Dproj", "sampler1D float4", "float4", "textureProj({0}, {1}.xw)", stages=("ps",)),
-    _one("tex3Dproj", "sampler3D float4", "float4", "textureProj({0}, {1})", stages=("ps",)),
-    # A cube map is sampled by direction, which dividing by w does not change.
-    _one("texCUBEproj", "samplerCUBE float4", "float4", "texture({0}, {1}.xyz)", stages=("ps",)),
-    _one(
-        "texCUBEbias",
-        "samplerCUBE float4",
-        "float4",
-        "texture({0}, {1}.xyz, {1}.w)",
-        stages=("ps",),
-    ),
-    _one("texCUBElod", "samplerCUBE float4", "float4", "textureLod({0}, {1}.xyz, {1}.w)"),
-    _one("tex2Dbias", "sampler2D float4", "float4", "texture({0}, {1}.xy, {1}.w)", stages=("ps",)),
-    _one("tex2Dproj", "sampler2D float4", "float4", "textureProj({0}, {1})", stages=("ps",)),
-    _one(
-        "tex2Dgrad",
-        "sampler2D float2 float2 float2",
-        "float4",
-        "textureGrad({0}, {1}, {2}, {3})",
-    ),
     # ---- derivatives and fragment control
-    _one("ddx", "T", "T", "dFdx({0})", stages=("ps",)),
+    _one("ddx", "T", "T", "dFdx({0})", stages=PIXEL_ONLY),
     # The vertex shader flips y so image row 0 is the top row; GL window y then runs down
     # the image like D3D screen y, so dFdy has ddy's sign.
-    _one("ddy", "T", "T", "dFdy({0})", stages=("ps",)),
-    _one("fwidth", "T", "T", "fwidth({0})", stages=("ps",)),
-    _one("clip", "T", "void", "fx_clip({0})", stages=("ps",)),
+    _one("ddy", "T", "T", "dFdy({0})", stages=PIXEL_ONLY),
+    _one("fwidth", "T", "T", "fwidth({0})", stages=PIXEL_ONLY),
+    _one("clip", "T", "void", "fx_clip({0})", stages=PIXEL_ONLY),
 ]
+
+
+# ---- textures (D3D9 combined samplers)
+#
+# Per dimension: the HLSL sampler, its coordinate type, the components of a float4 argument
+# that are coordinates, and how a coordinate and a gradient reach GLSL. A 1D texture is a 2D
+# texture one texel high (the runtime has no 1D textures): it is read at v = 0.5 with no v
+# gradient, which samples and filters exactly as a 1D texture does.
+@dataclass(frozen=True, slots=True)
+class TextureDimension:
+    sampler: str
+    coords: str
+    swizzle: str
+    coord: str  # a GLSL format with one {} for the coordinate
+    gradient: str
+
+
+TEXTURE_DIMENSIONS = {
+    "1D": TextureDimension("sampler1D", "float", "x", "vec2({}, 0.5)", "vec2({}, 0.0)"),
+    "2D": TextureDimension("sampler2D", "float2", "xy", "{}", "{}"),
+    "3D": TextureDimension("sampler3D", "float3", "xyz", "{}", "{}"),
+    "CUBE": TextureDimension("samplerCUBE", "float3", "xyz", "{}", "{}"),
+}
+
+
+def _texture_family(dim: str, d: TextureDimension) -> list[Intrinsic]:
+    """tex{dim} (implicit lod, or explicit gradients), and its lod, bias, grad and proj forms."""
+    name = f"tex{dim}"
+    read = d.coord.format("{1}")
+    dx, dy = d.gradient.format("{2}"), d.gradient.format("{3}")
+    gradients = f"textureGrad({{0}}, {read}, {dx}, {dy})"
+    with_gradients = (d.sampler, d.coords, d.coords, d.coords)
+    plain = Intrinsic(
+        name,
+        (
+            Overload((d.sampler, d.coords), "float4", f"texture({{0}}, {read})"),
+            Overload(with_gradients, "float4", gradients, BOTH_STAGES),
+        ),
+        f"texture({{0}}, {read})",
+        stages=PIXEL_ONLY,
+    )
+    # The float4 forms use the argument twice (coordinates and w); they call helpers
+    # (`glsl.program.texture_helpers`) so the argument is evaluated once.
+    float4 = f"{d.sampler} float4"
+    return [
+        plain,
+        Intrinsic(f"{name}grad", (Overload(with_gradients, "float4"),), gradients),
+        _one(f"{name}lod", float4, "float4", f"fx_{name}lod({{0}}, {{1}})"),
+        _one(f"{name}bias", float4, "float4", f"fx_{name}bias({{0}}, {{1}})", stages=PIXEL_ONLY),
+        _one(f"{name}proj", float4, "float4", f"fx_{name}proj({{0}}, {{1}})", stages=PIXEL_ONLY),
+    ]
+
+
+_ENTRIES += [e for dim, d in TEXTURE_DIMENSIONS.items() for e in _texture_family(dim, d)]
 
 INTRINSICS: dict[str, Intrinsic] = {entry.name: entry for entry in _ENTRIES}
 
 # Intrinsics fxcompat knows but cannot lower; a call names them in an "unsupported" error.
-UNSUPPORTED = frozenset({"noise", "tex1Dgrad", "tex3Dgrad", "texCUBEgrad", "abort", "errorf"})
+UNSUPPORTED = frozenset({"noise", "abort", "errorf"})

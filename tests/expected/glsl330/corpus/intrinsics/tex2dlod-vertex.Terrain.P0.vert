@@ -1,5 +1,7 @@
 #version 330 core
 
+vec4 fx_tex2Dlod(sampler2D s, vec4 t) { return textureLod(s, t.xy, t.w); }
+
 struct VSOutput
 {
     vec4 Position;
@@ -20,7 +22,7 @@ VSOutput DisplaceVS(vec4 position, vec2 texCoord)
 #line 23 0
     VSOutput output_;
 #line 24 0
-    float height = textureLod(HeightSampler, vec4(texCoord, 0.0, 0.0).xy, vec4(texCoord, 0.0, 0.0).w).r;
+    float height = fx_tex2Dlod(HeightSampler, vec4(texCoord, 0.0, 0.0)).r;
 #line 25 0
     position.y += height * HeightScale;
 #line 26 0

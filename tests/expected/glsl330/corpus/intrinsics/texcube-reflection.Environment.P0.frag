@@ -4,6 +4,8 @@ float fx_saturate(float x) { return x > 0.0 ? min(x, 1.0) : 0.0; }
 vec2 fx_saturate(vec2 x) { return mix(vec2(0.0), min(x, vec2(1.0)), greaterThan(x, vec2(0.0))); }
 vec3 fx_saturate(vec3 x) { return mix(vec3(0.0), min(x, vec3(1.0)), greaterThan(x, vec3(0.0))); }
 vec4 fx_saturate(vec4 x) { return mix(vec4(0.0), min(x, vec4(1.0)), greaterThan(x, vec4(0.0))); }
+vec4 fx_texCUBElod(samplerCube s, vec4 t) { return textureLod(s, t.xyz, t.w); }
+vec4 fx_texCUBEbias(samplerCube s, vec4 t) { return texture(s, t.xyz, t.w); }
 
 uniform float FresnelPower;
 uniform samplerCube EnvironmentSampler;
@@ -26,9 +28,9 @@ vec4 EnvPS(vec3 normal, vec3 toEye)
 #line 41 0
     vec4 env = texture(EnvironmentSampler, r);
 #line 42 0
-    vec4 blurred = textureLod(EnvironmentSampler, vec4(r, 4.0).xyz, vec4(r, 4.0).w);
+    vec4 blurred = fx_texCUBElod(EnvironmentSampler, vec4(r, 4.0));
 #line 43 0
-    vec4 biased = texture(EnvironmentSampler, vec4(r, 1.0).xyz, vec4(r, 1.0).w);
+    vec4 biased = fx_texCUBEbias(EnvironmentSampler, vec4(r, 1.0));
 #line 44 0
     return mix(blurred, env, vec4(fresnel)) * vec4(0.75) + biased * vec4(0.25);
 }

@@ -1,7 +1,7 @@
 #version 330 core
 
 uniform sampler2D GenericSampler;
-uniform sampler1D RampSampler;
+uniform sampler2D RampSampler;
 uniform sampler2D AlbedoSampler;
 uniform sampler3D VolumeSampler;
 uniform samplerCube EnvironmentSampler;
@@ -15,7 +15,7 @@ vec4 TexturePS(vec3 texCoord)
 #line 32 0
     vec4 albedo = texture(AlbedoSampler, texCoord.xy) * texture(GenericSampler, texCoord.yx);
 #line 33 0
-    vec4 ramp = texture(RampSampler, texCoord.z);
+    vec4 ramp = texture(RampSampler, vec2(texCoord.z, 0.5));
 #line 34 0
     vec4 volume = texture(VolumeSampler, texCoord);
 #line 35 0

@@ -1,0 +1,126 @@
+"""GL textures from `TextureData`: 2D, 1D (a 2D texture one texel high), 3D and cube, each with
+every mip level exactly as given.
+
+moderngl uploads level 0 of 3D and cube textures but has no call for their other levels, and a
+mip chain the driver generates would not be the content pipeline's (`content.textures`
+box-filters odd sizes exactly, a driver filters as it likes). So after moderngl allocates the
+chain, the remaining levels are written with `glTexSubImage3D`/`glTexSubImage2D`, called
+through EGL's `eglGetProcAddress` on the context moderngl made current.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import functools
+from typing import Any
+
+import numpy as np
+
+from fxcompat.content import TextureData
+from fxcompat.diagnostics import Code, FxError
+
+_BLACK = np.array([0, 0, 0, 255], dtype=np.uint8)
+
+GL_TEXTURE0 = 0x84C0
+GL_TEXTURE_3D = 0x806F
+GL_TEXTURE_CUBE_MAP = 0x8513
+GL_TEXTURE_CUBE_MAP_POSITIVE_X = 0x8515  # the six faces follow in CUBE_FACES order
+GL_RGBA = 0x1908
+GL_UNSIGNED_BYTE = 0x1401
+
+# What each sampler dimension accepts: a 2D sampler reads a 1D texture (it is one), and a 1D
+# sampler reads any 2D image one texel high (a ramp loaded from a 256x1 PNG).
+_ACCEPTS = {"1D": ("1D", "2D"), "2D": ("2D", "1D"), "3D": ("3D",), "CUBE": ("CUBE",)}
+_SPELLED = {"1D": "a 1D", "2D": "a 2D", "3D": "a 3D (volume)", "CUBE": "a cube"}
+
+
+def check_dimension(data: TextureData, dimension: str, parameter: str) -> None:
+    """FxError (E0200) unless a sampler of `dimension` can read `data`."""
+    fits = data.dimension in _ACCEPTS[dimension]
+    if fits and dimension == "1D" and data.height != 1:
+        fits = False
+    if not fits:
+        raise FxError.at(
+            Code.PARAMETER,
+            f"texture parameter {parameter!r} is read as {_SPELLED[dimension]} texture, but "
+            f"{data.name!r} is {_SPELLED[data.dimension]} texture "
+            f"({data.width}x{data.height}{f'x{data.depth}' if data.dimension == '3D' else ''})",
+        )
+
+
+def upload_texture(ctx: Any, data: TextureData | None, dimension: str = "2D") -> Any:
+    """A GL texture of `data` for a sampler of `dimension`; None is one opaque black texel."""
+    if data is None:
+        data = _black(dimension)
+    levels = [np.ascontiguousarray(level) for level in data.levels]
+    base = levels[0]
+    if data.dimension == "3D":
+        depth, height, width = base.shape[:3]
+        texture = ctx.texture3d((width, height, depth), 4, base.tobytes())
+    elif data.dimension == "CUBE":
+        texture = ctx.texture_cube((base.shape[2], base.shape[1]), 4, base.tobytes())
+    else:
+        texture = ctx.texture((base.shape[1], base.shape[0]), 4, base.tobytes())
+    # Allocates the chain and sets the base and max level, so a texture with fewer levels than
+    # a full chain is complete (GL samples an incomplete texture as black under a mip filter).
+    texture.build_mipmaps(0, len(levels) - 1)
+    for index, level in enumerate(levels[1:], start=1):
+        _write_level(texture, data.dimension, index, level)
+    return texture
+
+
+def _black(dimension: str) -> TextureData:
+    shape = {"1D": (1, 1), "2D": (1, 1), "3D": (1, 1, 1), "CUBE": (6, 1, 1)}[dimension]
+    return TextureData((np.broadcast_to(_BLACK, (*shape, 4)).copy(),), "unset", dimension)
+
+
+def _write_level(texture: Any, dimension: str, index: int, level: np.ndarray) -> None:
+    if dimension in ("1D", "2D"):
+        texture.write(level.tobytes(), level=index)
+        return
+    gl = _gl()
+    gl.glActiveTexture(GL_TEXTURE0)
+    if dimension == "3D":
+        depth, height, width = level.shape[:3]
+        gl.glBindTexture(GL_TEXTURE_3D, texture.glo)
+        gl.glTexSubImage3D(GL_TEXTURE_3D, index, 0, 0, 0, width, height, depth, GL_RGBA,
+                           GL_UNSIGNED_BYTE, level.ctypes.data)  # fmt: skip
+    else:
+        size = level.shape[1]
+        gl.glBindTexture(GL_TEXTURE_CUBE_MAP, texture.glo)
+        for face in range(6):
+            pixels = np.ascontiguousarray(level[face])
+            gl.glTexSubImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, index, 0, 0, size, size,
+                               GL_RGBA, GL_UNSIGNED_BYTE, pixels.ctypes.data)  # fmt: skip
+    gl.glBindTexture(GL_TEXTURE_3D if dimension == "3D" else GL_TEXTURE_CUBE_MAP, 0)
+
+
+class _GL:
+    """The few GL entry points moderngl does not wrap, looked up once."""
+
+    def __init__(self) -> None:
+        try:
+            egl = ctypes.CDLL("libEGL.so.1")
+        except OSError as exc:
+            raise FxError.at(
+                Code.DRIVER, f"cannot load libEGL to upload mip levels ({exc})"
+            ) from None
+        egl.eglGetProcAddress.restype = ctypes.c_void_p
+        egl.eglGetProcAddress.argtypes = [ctypes.c_char_p]
+        u, i, p = ctypes.c_uint, ctypes.c_int, ctypes.c_void_p
+
+        def function(name: str, *args: Any) -> Any:
+            address = egl.eglGetProcAddress(name.encode())
+            if not address:
+                raise FxError.at(Code.DRIVER, f"the OpenGL driver has no {name}")
+            return ctypes.CFUNCTYPE(None, *args)(address)
+
+        self.glActiveTexture = function("glActiveTexture", u)
+        self.glBindTexture = function("glBindTexture", u, u)
+        self.glTexSubImage2D = function("glTexSubImage2D", u, i, i, i, i, i, u, u, p)
+        self.glTexSubImage3D = function("glTexSubImage3D", u, i, i, i, i, i, i, i, u, u, p)
+
+
+@functools.cache
+def _gl() -> _GL:
+    return _GL()
