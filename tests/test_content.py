@@ -14,6 +14,7 @@ from PIL import Image
 import fxcompat.content.mesh as mesh_module
 from fxcompat.content import (
     MeshData,
+    TextureData,
     build_vertex_channels,
     encode_normal_map,
     generate_mipmaps,
@@ -21,6 +22,7 @@ from fxcompat.content import (
     height_to_normal_map,
     load_model,
     load_texture,
+    make_texture,
     torus,
     uv_sphere,
     write_obj,
@@ -374,3 +376,43 @@ def test_load_texture_of_non_image_is_fx_error(tmp_path: Path) -> None:
     with pytest.raises(FxError) as caught:
         load_texture(fake)
     assert str(fake) in only_fx_error(caught.value, Code.TEXTURE)
+
+
+@pytest.mark.parametrize(
+    ("dimension", "shape", "level_shapes"),
+    [
+        ("1D", (5, 4), [(1, 5, 4), (1, 2, 4), (1, 1, 4)]),
+        ("3D", (4, 2, 8, 4), [(4, 2, 8, 4), (2, 1, 4, 4), (1, 1, 2, 4), (1, 1, 1, 4)]),
+        ("CUBE", (6, 4, 4, 4), [(6, 4, 4, 4), (6, 2, 2, 4), (6, 1, 1, 4)]),
+    ],
+)
+def test_mip_chains_halve_the_image_axes_of_each_dimension(
+    dimension: str, shape: tuple[int, ...], level_shapes: list[tuple[int, ...]]
+) -> None:
+    rng = np.random.default_rng(3)
+    texels = rng.integers(0, 256, shape, dtype=np.uint8)
+    texture = make_texture(texels, dimension)
+    assert [level.shape for level in texture.levels] == level_shapes
+    # Each texel of the last level is the mean of everything it covers (a box filter); a
+    # cube's faces are filtered each on its own, never mixed.
+    axes = {"1D": (0, 1), "3D": (0, 1, 2), "CUBE": (1, 2)}[dimension]
+    mean = texture.levels[0].astype(np.float64).mean(axis=axes, keepdims=True)
+    np.testing.assert_allclose(texture.levels[-1], np.rint(mean).reshape(level_shapes[-1]), atol=1)
+
+
+@pytest.mark.parametrize(
+    ("dimension", "levels", "message"),
+    [
+        ("CUBE", (np.zeros((5, 4, 4, 4), np.uint8),), "six square faces"),
+        ("CUBE", (np.zeros((6, 4, 2, 4), np.uint8),), "six square faces"),
+        ("3D", (np.zeros((4, 4, 4), np.uint8),), r"\(d, h, w, 4\)"),
+        ("1D", (np.zeros((2, 4, 4), np.uint8),), r"\(1, w, 4\)"),
+        ("2D", (np.zeros((4, 4, 4), np.uint8), np.zeros((3, 2, 4), np.uint8)), "not half of"),
+        ("4D", (np.zeros((4, 4, 4), np.uint8),), "dimension must be one of"),
+    ],
+)
+def test_texture_data_refuses_levels_that_do_not_fit(
+    dimension: str, levels: tuple[np.ndarray, ...], message: str
+) -> None:
+    with pytest.raises(ValueError, match=message):
+        TextureData(levels, dimension=dimension)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 from typing import Any
 
@@ -138,3 +139,81 @@ def test_xna_matrices_follow_xna_conventions() -> None:
     projection = xna.create_perspective_field_of_view(np.pi / 2, 1.0, 1.0, 10.0)
     near, far = xna.transform([[0, 0, -1], [0, 0, -10]], projection)
     np.testing.assert_allclose([near[2] / near[3], far[2] / far[3]], [0.0, 1.0], atol=1e-12)
+
+
+def test_a_driver_compile_error_is_located_in_the_effect(ctx: Any) -> None:
+    # Our GLSL should always compile; to see the driver's own log mapped back, one statement
+    # of the translated pixel shader is broken after translation, under its `#line`.
+    path = Path(__file__).parent.parent / "effects" / "NormalMap.fx"
+    effect = fxcompat.load_effect(path, ctx=ctx)
+    effect_pass = effect.current_technique.passes[0]
+    glsl = effect_pass.glsl
+    lines = glsl.fragment.splitlines()
+    at = next(i for i, line in enumerate(lines) if "normalize(" in line and "=" in line)
+    fx_line = int(lines[at - 1].split()[1])
+    lines[at] = lines[at].replace("normalize(", "no_such_function(", 1)
+    effect_pass.glsl = dataclasses.replace(glsl, fragment="\n".join(lines) + "\n")
+    with pytest.raises(fxcompat.FxError) as raised:
+        effect_pass.apply()
+    (diagnostic,) = raised.value.diagnostics
+    assert diagnostic.code is Code.DRIVER and "no_such_function" in diagnostic.message
+    assert diagnostic.span is not None and diagnostic.span.file.endswith("NormalMap.fx")
+    assert diagnostic.span.line == fx_line
+    statement = diagnostic.span.source.line(fx_line)
+    assert diagnostic.span.col == len(statement) - len(statement.lstrip()) + 1
+    assert str(diagnostic.span).endswith(f"NormalMap.fx({fx_line},{diagnostic.span.col})")
+
+
+def test_a_driver_link_error_points_at_the_pass(ctx: Any) -> None:
+    path = Path(__file__).parent.parent / "effects" / "NormalMap.fx"
+    effect = fxcompat.load_effect(path, ctx=ctx)
+    effect_pass = effect.current_technique.passes[0]
+    glsl = effect_pass.glsl
+    # A varying whose type differs between the stages fails to link (no line in the log).
+    fragment = glsl.fragment.replace("in vec3 v_TEXCOORD1;", "in vec4 v_TEXCOORD1;", 1)
+    fragment = fragment.replace("v_TEXCOORD1", "v_TEXCOORD1.xyz").replace(
+        "in vec4 v_TEXCOORD1.xyz;", "in vec4 v_TEXCOORD1;"
+    )
+    effect_pass.glsl = dataclasses.replace(glsl, fragment=fragment)
+    with pytest.raises(fxcompat.FxError) as raised:
+        effect_pass.apply()
+    (diagnostic,) = raised.value.diagnostics
+    assert diagnostic.code is Code.DRIVER
+    assert diagnostic.span == effect_pass.model.span
+
+
+def test_nvidia_style_driver_logs_are_located_too(ctx: Any) -> None:
+    path = Path(__file__).parent.parent / "effects" / "NormalMap.fx"
+    effect = fxcompat.load_effect(path, ctx=ctx)
+    error = effect.driver_error('0(63) : error C1008: undefined variable "x"')
+    (diagnostic,) = error.diagnostics
+    assert diagnostic.span is not None and diagnostic.span.line == 63
+    assert "C1008" in diagnostic.message
+
+
+CUBE_FX = """\
+TEXTURE_TYPE Sky;
+samplerCUBE SkySampler = sampler_state { Texture = <Sky>; };
+float4 VS(float4 p : POSITION0, inout float3 d : TEXCOORD0) : POSITION0 { return p; }
+float4 PS(float3 d : TEXCOORD0) : COLOR0 { return texCUBE(SkySampler, d); }
+technique Sky { pass P0 { VertexShader = compile vs_2_0 VS(); PixelShader = compile ps_2_0 PS(); } }
+"""
+
+
+def test_a_texture_of_the_wrong_dimension_names_the_parameter(ctx: Any, tmp_path: Path) -> None:
+    typed = tmp_path / "typed.fx"
+    typed.write_text(CUBE_FX.replace("TEXTURE_TYPE", "textureCUBE"))
+    effect = fxcompat.load_effect(typed, ctx=ctx)
+    flat = TextureData((checker(2),), name="checker.png")
+    with pytest.raises(
+        fxcompat.FxError, match=r"'Sky' is read as a cube texture, but 'checker\.png' is a 2D"
+    ):
+        effect.parameters["Sky"].set_value(flat)
+    # An untyped `texture` is checked when the pass binds it to its samplerCUBE.
+    untyped = tmp_path / "untyped.fx"
+    untyped.write_text(CUBE_FX.replace("TEXTURE_TYPE", "texture"))
+    effect = fxcompat.load_effect(untyped, ctx=ctx)
+    effect.parameters["Sky"].set_value(flat)
+    with pytest.raises(fxcompat.FxError, match="'Sky' is read as a cube texture") as raised:
+        effect.current_technique.passes[0].apply()
+    assert raised.value.diagnostics[0].code is Code.PARAMETER

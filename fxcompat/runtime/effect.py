@@ -28,7 +28,8 @@ from fxcompat.runtime.textures import check_dimension, upload_texture
 from fxcompat.source import Span
 from fxcompat.types import Array, Kind, Sampler, Texture, kind_of
 
-_DRIVER_LINE = re.compile(r"(\d+):(\d+)\((\d+)\)")
+# Where drivers put (file id, line) in a compile log: Mesa `0:12(5): error`, NVIDIA `0(12) :`.
+_DRIVER_LINES = (re.compile(r"\b(\d+):(\d+)\(\d+\)"), re.compile(r"\b(\d+)\((\d+)\) :"))
 
 
 class EffectParameter:
@@ -148,7 +149,7 @@ class EffectPass:
         try:
             return ctx.program(vertex_shader=self.glsl.vertex, fragment_shader=self.glsl.fragment)
         except Exception as exc:  # moderngl reports driver compile/link errors as Exception
-            raise self.effect.driver_error(str(exc)) from None
+            raise self.effect.driver_error(str(exc), self.model.span) from None
 
     def apply(self) -> None:
         """Upload parameters, bind textures and samplers, set the pass's render states."""
@@ -290,15 +291,27 @@ class Effect:
         self._textures[key] = (version, texture)
         return texture
 
-    def driver_error(self, message: str) -> FxError:
-        """A driver compile/link error with GLSL `file:line` mapped back to the .fx file."""
+    def driver_error(self, message: str, fallback: Span | None = None) -> FxError:
+        """A driver compile/link error located in the .fx file.
+
+        The GLSL carries `#line <fx line> <file id>` before every statement, so the driver's
+        `file:line` (Mesa's `0:12(5):`, NVIDIA's `0(12) :`) is the effect's own; the column
+        is the statement's first character on that line, since GLSL columns are not the
+        effect's. Errors with no line (a link error) are placed at `fallback`, the pass.
+        """
         files = self.compiled.preprocessed.files
-        match = _DRIVER_LINE.search(message)
-        span = None
-        if match and int(match.group(1)) < len(files):
-            source = files[int(match.group(1))]
-            span = Span.point(source, int(match.group(2)), 1)
-        first = message.strip().splitlines()[-1] if message.strip() else message
+        span = fallback
+        for pattern in _DRIVER_LINES:
+            match = pattern.search(message)
+            if match and int(match.group(1)) < len(files):
+                source = files[int(match.group(1))]
+                line = int(match.group(2))
+                text = source.line(line)
+                span = Span.point(source, line, len(text) - len(text.lstrip()) + 1)
+                break
+        lines = [line.strip() for line in message.strip().splitlines() if line.strip()]
+        errors = [line for line in lines if "error" in line.lower()]
+        first = errors[0] if errors else (lines[-1] if lines else "")
         return FxError.at(Code.DRIVER, f"the OpenGL driver rejected the shader: {first}", span)
 
     def clone(self) -> Effect:

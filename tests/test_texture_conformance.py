@@ -1,0 +1,375 @@
+"""Texture fetches checked against numbers: every tex1D/tex2D/tex3D/texCUBE form (plain,
+explicit gradients, lod, bias, grad, proj) is evaluated on the GPU through fxcompat's GLSL and
+runtime, and compared with numpy sampling the same mip chain by D3D9's definition.
+
+The textures are random texels with the content pipeline's box-filtered mip chain; samplers
+are Point min/mag with a Linear mip filter, so a fetch is one texel of each of two levels
+blended by the fraction of the level of detail, which numpy computes exactly. Coordinates lie
+on level-0 texel centres (never on a texel edge of any level) and the lods are chosen through
+the coordinates, gradients, w or bias. Forms with an explicit lod or gradients run in both
+stages (the point harness of `tests/conformance.py`); forms that take the lod from screen
+derivatives run in the pixel shader of a full-screen quad whose coordinates change by a known
+amount per pixel. The harness is `tests/conformance.py`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import pytest
+
+from fxcompat.compiler import compile_effect
+from fxcompat.content import TextureData, make_texture
+from fxcompat.diagnostics import Code, FxError
+from fxcompat.source import SourceFile
+from tests.conformance import SIDE, STAGES, Inputs, effect_text, evaluate, evaluate_quad
+
+F = np.float64
+Array = Any
+
+# llvmpipe blends two mip levels with an 8-bit weight (Mesa's lerp of unorm8 texels): the
+# result is within 1/255 of the exact blend. Fetches of one level are exact n/255 values,
+# within float32 rounding (TEXEL).
+BLEND = 1.0 / 255 + 1e-6
+TEXEL = 1e-6
+
+SIZES = {"1D": (1, 16), "2D": (8, 8), "3D": (8, 8, 8), "CUBE": (6, 8, 8)}
+COORDS = {"1D": 1, "2D": 2, "3D": 3, "CUBE": 3}
+FLOAT_TYPE = {1: "float", 2: "float2", 3: "float3"}
+PIXEL_ONLY = ("pixel",)
+
+SAMPLER = """
+texture{dim} Tex;
+sampler{dim} S = sampler_state
+{{
+    Texture = <Tex>;
+    MinFilter = Point;
+    MagFilter = Point;
+    MipFilter = Linear;
+    AddressU = Wrap;
+    AddressV = Wrap;
+    AddressW = Wrap;
+}};
+"""
+# The same sampler in D3D10 syntax, for the texture methods.
+SAMPLER_STATE = """
+Texture{dim} Tex;
+SamplerState S
+{{
+    Filter = MIN_MAG_POINT_MIP_LINEAR;
+    AddressU = WRAP;
+    AddressV = WRAP;
+    AddressW = WRAP;
+}};
+"""
+D3D10_NAMES = {"1D": "1D", "2D": "2D", "3D": "3D", "CUBE": "Cube"}
+
+
+def declarations(dim: str, hlsl: str) -> str:
+    """The texture and sampler `hlsl` reads: D3D9 style, or D3D10 for a `Tex.Sample...`."""
+    if "Tex." in hlsl:
+        return SAMPLER_STATE.format(dim=D3D10_NAMES[dim])
+    return SAMPLER.format(dim=dim)
+
+
+def random_texture(dimension: str, seed: int) -> TextureData:
+    rng = np.random.default_rng(seed)
+    texels = rng.integers(0, 256, (*SIZES[dimension], 4), dtype=np.uint8)
+    return make_texture(texels, dimension, name=f"random {dimension}")
+
+
+# ---- numpy: D3D9 sampling of a mip chain --------------------------------------------------
+
+# Cube face selection (D3D9's, which GL shares): for each face, the major axis and the signed
+# axes giving s and t, with s = (sc / |ma| + 1) / 2, t = (tc / |ma| + 1) / 2.
+_CUBE_AXES = (
+    (0, (-1, 2), (-1, 1)),  # +X: sc = -rz, tc = -ry
+    (0, (1, 2), (-1, 1)),  # -X: sc = +rz, tc = -ry
+    (1, (1, 0), (1, 2)),  # +Y: sc = +rx, tc = +rz
+    (1, (1, 0), (-1, 2)),  # -Y: sc = +rx, tc = -rz
+    (2, (1, 0), (-1, 1)),  # +Z: sc = +rx, tc = -ry
+    (2, (-1, 0), (-1, 1)),  # -Z: sc = -rx, tc = -ry
+)
+
+
+def cube_face(direction: Array) -> tuple[Array, Array, Array]:
+    """(face index, s, t) of each direction (n, 3)."""
+    major = np.argmax(np.abs(direction), axis=1)
+    negative = direction[np.arange(len(direction)), major] < 0
+    face = major * 2 + negative
+    s, t = np.zeros(len(direction)), np.zeros(len(direction))
+    for index, (axis, (s_sign, s_axis), (t_sign, t_axis)) in enumerate(_CUBE_AXES):
+        chosen = face == index
+        ma = np.abs(direction[chosen, axis])
+        s[chosen] = (s_sign * direction[chosen, s_axis] / ma + 1) / 2
+        t[chosen] = (t_sign * direction[chosen, t_axis] / ma + 1) / 2
+    return face, s, t
+
+
+def point_sample(level: Array, dimension: str, coords: Array) -> Array:
+    """The texel of `level` each coordinate row falls in (wrap addressing), as 0..1 floats."""
+    if dimension == "CUBE":
+        face, s, t = cube_face(coords)
+        size = level.shape[1]
+        i = np.clip(np.floor(s * size).astype(int), 0, size - 1)
+        j = np.clip(np.floor(t * size).astype(int), 0, size - 1)
+        return level[face, j, i] / 255.0
+    # coords are (u, v, w); the level's axes are (..., h, w) reversed.
+    spatial = level.shape[:-1][::-1] if dimension != "1D" else level.shape[1:2]
+    index = tuple(np.floor(coords[:, axis] * n).astype(int) % n for axis, n in enumerate(spatial))[
+        ::-1
+    ]
+    if dimension == "1D":
+        return level[0, index[0]] / 255.0
+    return level[index] / 255.0
+
+
+def sample(texture: TextureData, coords: Array, lod: Array) -> Array:
+    """Point min/mag, linear mip: levels floor(lod) and the next, blended by the fraction
+    (lod clamped to the chain; at or below 0 it is level 0, magnified)."""
+    last = len(texture.levels) - 1
+    lod = np.clip(np.broadcast_to(np.asarray(lod, dtype=F), (len(coords),)), 0.0, last)
+    low = np.floor(lod).astype(int)
+    weight = lod - low
+    result = np.zeros((len(coords), 4))
+    for level in range(last + 1):
+        share = np.where(low == level, 1 - weight, 0) + np.where(low + 1 == level, weight, 0)
+        if np.any(share > 0):
+            texels = point_sample(texture.levels[level], texture.dimension, coords)
+            result += share[:, None] * texels
+    return result
+
+
+# ---- inputs on texel centres ----------------------------------------------------------------
+
+
+def texel_centres(dimension: str, rng: np.random.Generator, count: int) -> Array:
+    """(count, 3) coordinates at level-0 texel centres (zero-padded), some a wrap away; cube:
+    directions of random length through face texel centres."""
+    if dimension == "CUBE":
+        size = SIZES["CUBE"][1]
+        face = rng.integers(0, 6, count)
+        s, t = ((rng.integers(0, size, count) + 0.5) / size for _ in range(2))
+        ma = rng.uniform(0.5, 2.0, count)
+        direction = np.zeros((count, 3))
+        for index, (axis, (s_sign, s_axis), (t_sign, t_axis)) in enumerate(_CUBE_AXES):
+            chosen = face == index
+            direction[chosen, axis] = ma[chosen] * (1 if index % 2 == 0 else -1)
+            direction[chosen, s_axis] = s_sign * (2 * s[chosen] - 1) * ma[chosen]
+            direction[chosen, t_axis] = t_sign * (2 * t[chosen] - 1) * ma[chosen]
+        return direction
+    spatial = SIZES[dimension][::-1][1:] if dimension != "1D" else (SIZES["1D"][1],)
+    coords = np.zeros((count, 3))
+    for axis, n in enumerate(spatial):
+        coords[:, axis] = (rng.integers(0, n, count) + 0.5) / n + rng.integers(-1, 2, count)
+    return coords
+
+
+def gradients(dimension: str, coords: Array, lod: Array) -> tuple[Array, Array]:
+    """ddx, ddy (count, 3) along the texture's first two axes whose footprint is 2^lod texels
+    of level 0 (for a cube, along the face's s and t axes, scaled by the major axis)."""
+    count = len(coords)
+    ddx, ddy = np.zeros((count, 3)), np.zeros((count, 3))
+    if dimension == "CUBE":
+        face, _, _ = cube_face(coords)
+        size = SIZES["CUBE"][1]
+        ma = np.abs(coords[np.arange(count), face // 2])
+        step = 2.0**lod * 2 * ma / size  # ds = d(sc) / (2 |ma|), in texels: * size
+        for index, (_, (_, s_axis), (_, t_axis)) in enumerate(_CUBE_AXES):
+            chosen = face == index
+            ddx[chosen, s_axis] = step[chosen]
+            ddy[chosen, t_axis] = step[chosen]
+        return ddx, ddy
+    width = SIZES[dimension][-1]
+    ddx[:, 0] = 2.0**lod / width
+    if dimension != "1D":
+        ddy[:, 1] = 2.0**lod / SIZES[dimension][-2]
+    return ddx, ddy
+
+
+def float4(xyz: Array, w: Array) -> Any:
+    return np.column_stack([xyz, w]).astype(np.float32)
+
+
+# ---- point cases: explicit lod and gradients in both stages, level 0 in the pixel stage ----
+
+
+@dataclass(frozen=True)
+class Form:
+    name: str
+    hlsl: str  # {n}: the dimension name (2D); {s}: the coordinate swizzle of a float4
+    stages: tuple[str, ...]
+    lod: str  # how the inputs set the level: "explicit" (a.w), "gradients" (b, c), "none"
+
+
+POINT_FORMS = (
+    Form("lod", "tex{n}lod(S, a)", STAGES, "explicit"),
+    Form("grad", "tex{n}grad(S, a{s}, b{s}, c{s})", STAGES, "gradients"),
+    Form("gradients", "tex{n}(S, a{s}, b{s}, c{s})", STAGES, "gradients"),
+    # At a point primitive nothing varies, so screen derivatives are 0 and the lod is level 0.
+    Form("implicit", "tex{n}(S, a{s})", PIXEL_ONLY, "none"),
+    Form("proj", "tex{n}proj(S, a)", PIXEL_ONLY, "none"),
+    Form("SampleLevel", "Tex.SampleLevel(S, a{s}, a.w)", STAGES, "explicit"),
+    Form("SampleGrad", "Tex.SampleGrad(S, a{s}, b{s}, c{s})", STAGES, "gradients"),
+)
+SWIZZLES = {"1D": ".x", "2D": ".xy", "3D": ".xyz", "CUBE": ".xyz"}
+POINT_PARAMS = [
+    pytest.param(dim, form, stage, id=f"tex{dim}-{form.name}-{stage}")
+    for dim in SIZES
+    for form in POINT_FORMS
+    for stage in form.stages
+]
+
+
+def point_inputs(dim: str, form: Form, texture: TextureData, seed: int) -> tuple[Inputs, Array]:
+    """The a, b, c inputs of `form` and the expected results."""
+    rng = np.random.default_rng(seed)
+    count = SIDE * SIDE
+    coords = texel_centres(dim, rng, count)
+    last = len(texture.levels) - 1
+    lod = rng.uniform(-1.0, last + 1.0, count)
+    zeros = np.zeros(count)
+    if form.lod == "explicit":
+        return Inputs(float4(coords, lod), float4(coords, zeros), float4(coords, zeros)), sample(
+            texture, coords, lod
+        )
+    if form.lod == "gradients":
+        # Whole lods: the driver computes log2 of the footprint approximately (llvmpipe to
+        # about 0.05 of a level, as D3D9 hardware was allowed to), which is exact on powers
+        # of 2; fractional lods are checked through the lod and bias forms instead.
+        lod = rng.integers(0, last + 1, count).astype(F)
+        ddx, ddy = gradients(dim, coords, lod)
+        return Inputs(float4(coords, zeros), float4(ddx, zeros), float4(ddy, zeros)), sample(
+            texture, coords, lod
+        )
+    w = rng.uniform(0.5, 2.0, count) if form.name == "proj" else np.ones(count)
+    projected = (
+        coords * w[:, None] if dim != "1D" else np.column_stack([coords[:, 0] * w, zeros, zeros])
+    )
+    a = float4(projected, w)
+    return Inputs(a, a, a), sample(texture, coords, zeros)
+
+
+@pytest.mark.parametrize(("dim", "form", "stage"), POINT_PARAMS)
+def test_texture_fetch_matches_numpy(ctx: Any, dim: str, form: Form, stage: str) -> None:
+    texture = random_texture(dim, seed=len(dim))
+    inputs, expected = point_inputs(dim, form, texture, seed=7)
+    body = f"    return {form.hlsl.format(n=dim, s=SWIZZLES[dim])};"
+    got = evaluate(ctx, body, stage, inputs, declarations(dim, body), {"Tex": texture})
+    tolerance = BLEND if form.lod == "explicit" else TEXEL
+    np.testing.assert_allclose(got, expected, atol=tolerance, rtol=0)
+
+
+# ---- quad cases: the lod from screen derivatives, in the pixel shader -------------------------
+
+
+def quad_coordinates(dim: str, k: int) -> tuple[str, Array]:
+    """HLSL coordinates from the pixel position `input.P` changing 2^k level-0 texels per
+    pixel (a lod of k), and the same coordinates at the SIDE x SIDE pixel centres in numpy."""
+    centres = (np.indices((SIDE, SIDE))[::-1].reshape(2, -1).T + 0.5).astype(F)  # (x, y)
+    coords = np.zeros((SIDE * SIDE, 3))
+    if dim == "CUBE":  # the +Z face, s = x / SIDE and t = y / SIDE; one texel per pixel
+        assert k == 0
+        coords[:, 0] = centres[:, 0] / (SIDE / 2) - 1
+        coords[:, 1] = 1 - centres[:, 1] / (SIDE / 2)
+        coords[:, 2] = 1
+        return (
+            f"float3(input.P.x / {SIDE / 2}, -input.P.y / {SIDE / 2}, 0) + float3(-1, 1, 1)",
+            coords,
+        )
+    width = SIZES[dim][-1]
+    scale = 2.0**k / width
+    if dim == "1D":
+        coords[:, 0] = centres[:, 0] * scale
+        return f"(input.P.x * {scale})", coords
+    coords[:, :2] = centres * scale
+    if dim == "2D":
+        return f"(input.P.xy * {scale})", coords
+    slice_centre = 3.5 / SIZES["3D"][0]
+    coords[:, 2] = slice_centre
+    return f"float3(input.P.xy * {scale}, {slice_centre})", coords
+
+
+PADDING = {"1D": ", 0, 0", "2D": ", 0", "3D": "", "CUBE": ""}
+BIAS_HLSL = f"((vpos.x + {SIDE} * vpos.y) / {SIDE * SIDE} * 1.5)"
+
+
+def bias_values() -> Array:
+    x, y = (np.indices((SIDE, SIDE))[::-1].reshape(2, -1) + 0.5).astype(F)
+    return (x + SIDE * y) / (SIDE * SIDE) * 1.5
+
+
+# Each form, and whether its lod has the per-pixel bias added.
+QUAD_FORMS = {
+    "implicit": ("tex{n}(S, {c})", 0.0),
+    "bias": ("tex{n}bias(S, float4({c}{pad}, {bias}))", 1.0),
+    "proj": ("tex{n}proj(S, float4({c}{pad}, 1) * 2)", 0.0),
+    "Sample": ("Tex.Sample(S, {c})", 0.0),
+    "SampleBias": ("Tex.SampleBias(S, {c}, {bias})", 1.0),
+}
+# The lods the quad's coordinates give: every level but the last (1D: 16 texels, 5 levels);
+# a cube's +Z face is covered once, at lod 0.
+QUAD_LODS = {"1D": 4, "2D": 3, "3D": 3, "CUBE": 1}
+QUAD_PARAMS = [
+    pytest.param(dim, form, k, id=f"tex{dim}-{form}-lod{k}")
+    for dim in SIZES
+    for form in QUAD_FORMS
+    for k in range(QUAD_LODS[dim])
+]
+
+
+@pytest.mark.parametrize(("dim", "form", "k"), QUAD_PARAMS)
+def test_implicit_lod_fetch_matches_numpy(ctx: Any, dim: str, form: str, k: int) -> None:
+    texture = random_texture(dim, seed=len(dim))
+    hlsl, biased = QUAD_FORMS[form]
+    coords_hlsl, coords = quad_coordinates(dim, k)
+    result = hlsl.format(n=dim, c=coords_hlsl, pad=PADDING[dim], bias=BIAS_HLSL)
+    got = evaluate_quad(ctx, result, helpers=declarations(dim, result), textures={"Tex": texture})
+    lod = k + biased * bias_values()
+    expected = sample(texture, coords, lod)
+    np.testing.assert_allclose(
+        got.reshape(-1, 4), expected, atol=BLEND if biased else TEXEL, rtol=0
+    )
+
+
+# ---- what a vertex shader cannot call -------------------------------------------------------
+
+VERTEX_REFUSED = [
+    ("tex2D(S, a.xy)", "2D", "'tex2D' needs screen-space derivatives", "use tex2Dlod"),
+    ("tex1Dbias(S, a)", "1D", "'tex1Dbias' needs screen-space derivatives", "use tex1Dlod"),
+    ("tex3Dproj(S, a)", "3D", "'tex3Dproj' needs screen-space derivatives", "use tex3Dlod"),
+    ("texCUBE(S, a.xyz)", "CUBE", "'texCUBE' needs", "use texCUBElod"),
+    ("Tex.Sample(S, a.xy)", "2D", "'Sample' needs screen-space derivatives", "use SampleLevel"),
+    ("Tex.SampleBias(S, a.xy, 1)", "2D", "'SampleBias' needs", "use SampleLevel"),
+    ("ddx(a)", "2D", "'ddx' needs screen-space derivatives", ""),
+    ("fwidth(a)", "2D", "'fwidth' needs screen-space derivatives", ""),
+]
+
+
+@pytest.mark.parametrize(("hlsl", "dim", "message", "hint"), VERTEX_REFUSED)
+def test_vertex_shader_cannot_read_screen_derivatives(
+    hlsl: str, dim: str, message: str, hint: str
+) -> None:
+    text = effect_text(f"    return {hlsl};", "vertex", declarations(dim, hlsl))
+    with pytest.raises(FxError) as raised:
+        compile_effect(SourceFile("vs.fx", text))
+    (error,) = raised.value.diagnostics
+    assert error.code is Code.WRONG_STAGE
+    assert message in error.message and hint in error.message
+    assert "the vertex shader calls it in 'Eval'" in error.message
+    line = text.splitlines()[error.span.line - 1]
+    assert line[error.span.col - 1 :].startswith(hlsl.split("(")[0])
+
+
+def test_vertex_shader_cannot_clip() -> None:
+    text = effect_text("    clip(a);\n    return a;", "vertex")
+    with pytest.raises(FxError, match="'clip' discards the pixel being shaded"):
+        compile_effect(SourceFile("vs.fx", text))
+
+
+def test_the_same_calls_compile_in_the_pixel_shader() -> None:
+    for hlsl, dim, _, _ in VERTEX_REFUSED:
+        text = effect_text(f"    return {hlsl};", "pixel", declarations(dim, hlsl))
+        compile_effect(SourceFile("ps.fx", text))
