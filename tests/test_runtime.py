@@ -115,13 +115,6 @@ def test_address_clamp_stretches_the_edge_texel(ctx: Any, tmp_path: Path) -> Non
     assert images["clamp"][8, 9] == 255  # clamped to the white edge
 
 
-def test_unsupported_address_mode_names_itself(ctx: Any, tmp_path: Path) -> None:
-    effect = textured_effect(ctx, tmp_path, address="mirror")
-    effect.parameters["Tex"].set_value(TextureData((checker(2),)))
-    with pytest.raises(fxcompat.FxError, match="AddressU = mirror is not supported yet"):
-        render_effect(effect, screen_quad(), (8, 8))
-
-
 def test_driver_errors_map_back_to_the_effect_line(ctx: Any) -> None:
     effect = fxcompat.load_effect(
         Path(__file__).parent.parent / "effects" / "NormalMap.fx", ctx=ctx

@@ -108,8 +108,27 @@ def cube_face(direction: Array) -> tuple[Array, Array, Array]:
     return face, s, t
 
 
-def point_sample(level: Array, dimension: str, coords: Array) -> Array:
-    """The texel of `level` each coordinate row falls in (wrap addressing), as 0..1 floats."""
+def address(index: Array, size: int, mode: str) -> tuple[Array, Array]:
+    """D3D9's texture address modes on texel indices: (the index read, whether it is inside;
+    outside is the border colour)."""
+    if mode == "wrap":
+        return index % size, np.ones(len(index), bool)
+    if mode == "mirror":  # every other tile reversed
+        tile = index % (2 * size)
+        return np.where(tile < size, tile, 2 * size - 1 - tile), np.ones(len(index), bool)
+    if mode == "mirroronce":  # reversed once about 0, then clamped
+        return np.clip(np.where(index >= 0, index, -1 - index), 0, size - 1), np.ones(
+            len(index), bool
+        )
+    inside = (index >= 0) & (index < size)
+    return np.clip(index, 0, size - 1), (inside if mode == "border" else np.ones(len(index), bool))
+
+
+def point_sample(
+    level: Array, dimension: str, coords: Array, modes: str = "wrap", border: Array | None = None
+) -> Array:
+    """The texel of `level` each coordinate row falls in, as 0..1 floats; `modes` is one
+    address mode for every axis, `border` the colour outside (0..1 RGBA)."""
     if dimension == "CUBE":
         face, s, t = cube_face(coords)
         size = level.shape[1]
@@ -118,12 +137,16 @@ def point_sample(level: Array, dimension: str, coords: Array) -> Array:
         return level[face, j, i] / 255.0
     # coords are (u, v, w); the level's axes are (..., h, w) reversed.
     spatial = level.shape[:-1][::-1] if dimension != "1D" else level.shape[1:2]
-    index = tuple(np.floor(coords[:, axis] * n).astype(int) % n for axis, n in enumerate(spatial))[
-        ::-1
-    ]
-    if dimension == "1D":
-        return level[0, index[0]] / 255.0
-    return level[index] / 255.0
+    index, inside = [], np.ones(len(coords), bool)
+    for axis, n in enumerate(spatial):
+        read, within = address(np.floor(coords[:, axis] * n).astype(int), n, modes)
+        index.append(read)
+        inside &= within
+    texels = level[0, index[0]] if dimension == "1D" else level[tuple(index[::-1])]
+    result = texels / 255.0
+    if border is not None:
+        result[~inside] = border
+    return result
 
 
 def sample(texture: TextureData, coords: Array, lod: Array) -> Array:
@@ -373,3 +396,21 @@ def test_the_same_calls_compile_in_the_pixel_shader() -> None:
     for hlsl, dim, _, _ in VERTEX_REFUSED:
         text = effect_text(f"    return {hlsl};", "pixel", declarations(dim, hlsl))
         compile_effect(SourceFile("ps.fx", text))
+
+
+@pytest.mark.parametrize("dim", ["1D", "2D", "3D"])
+@pytest.mark.parametrize("mode", ["Wrap", "Mirror", "Clamp", "Border", "MirrorOnce"])
+def test_address_modes_match_numpy(ctx: Any, dim: str, mode: str) -> None:
+    texture = random_texture(dim, seed=2)
+    border = np.array([1.0, 0.0, 128 / 255, 64 / 255])  # D3D ARGB 0x40FF0080
+    helpers = SAMPLER.format(dim=dim).replace("Wrap", mode)
+    helpers = helpers.replace("};", "    BorderColor = 0x40FF0080;\n};")
+    rng = np.random.default_rng(5)
+    coords = texel_centres(dim, rng, SIDE * SIDE) % 1.0
+    axes = COORDS[dim]
+    coords[:, :axes] += rng.integers(-2, 3, (SIDE * SIDE, axes))  # up to two tiles either way
+    a = float4(coords, np.zeros(SIDE * SIDE))
+    body = f"    return tex{dim}lod(S, a);"
+    got = evaluate(ctx, body, "pixel", Inputs(a, a, a), helpers, {"Tex": texture})
+    expected = point_sample(texture.levels[0], dim, coords, mode.lower(), border)
+    np.testing.assert_allclose(got, expected, atol=TEXEL, rtol=0)

@@ -24,7 +24,7 @@ from fxcompat.glsl import PassGLSL
 from fxcompat.glsl.interface import HALF_PIXEL_UNIFORM
 from fxcompat.runtime import states as st
 from fxcompat.runtime.context import shared_context
-from fxcompat.runtime.textures import check_dimension, upload_texture
+from fxcompat.runtime.textures import check_dimension, make_sampler, upload_texture
 from fxcompat.source import Span
 from fxcompat.types import Array, Kind, Sampler, Texture, kind_of
 
@@ -175,14 +175,7 @@ class EffectPass:
             self._samplers.append(None)
         if self._samplers[binding.unit] is None:
             settings = st.resolve_sampler(self.effect.model.samplers.get(binding.sampler))
-            sampler = self.effect.ctx.sampler(
-                filter=(settings.min_filter, settings.mag_filter),
-                repeat_x=settings.repeat[0],
-                repeat_y=settings.repeat[1],
-                anisotropy=settings.anisotropy,
-            )
-            if settings.border is not None:
-                sampler.border_color = settings.border
+            sampler = make_sampler(self.effect.ctx, settings)
             self._samplers[binding.unit] = sampler
         return self._samplers[binding.unit]
 

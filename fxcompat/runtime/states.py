@@ -20,6 +20,8 @@ GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS = 0x0204, 0x0205, 0x0206, 0x0207
 GL_NEAREST, GL_LINEAR = 0x2600, 0x2601
 GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_NEAREST = 0x2700, 0x2701
 GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_LINEAR = 0x2702, 0x2703
+GL_REPEAT, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER = 0x2901, 0x812F, 0x812D
+GL_MIRRORED_REPEAT, GL_MIRROR_CLAMP_TO_EDGE = 0x8370, 0x8743
 
 _DEPTH_FUNCS = {
     "never": "0",
@@ -169,7 +171,7 @@ _MIN_FILTERS = {
 class SamplerSettings:
     min_filter: int
     mag_filter: int
-    repeat: tuple[bool, bool]
+    address: tuple[int, int, int]  # AddressU, V, W as GL wrap modes (GL_REPEAT ...)
     border: tuple[float, float, float, float] | None
     anisotropy: float
 
@@ -181,7 +183,7 @@ def resolve_sampler(state: SamplerState | None) -> SamplerSettings:
     mag_f = _filter(fields.get("MagFilter", "linear"))
     mip_f = str(fields.get("MipFilter", "linear")).lower()
     mip_f = "none" if mip_f == "none" else _filter(mip_f)
-    address = [_address(fields.get(f"Address{axis}", "wrap"), state, axis) for axis in "UV"]
+    address = [_address(fields.get(f"Address{axis}", "wrap"), state, axis) for axis in "UVW"]
     border = _border(fields.get("BorderColor")) if "border" in address else None
     anisotropy = (
         float(fields.get("MaxAnisotropy", 1.0))
@@ -192,7 +194,7 @@ def resolve_sampler(state: SamplerState | None) -> SamplerSettings:
     return SamplerSettings(
         min_filter=_MIN_FILTERS[(min_f, mip_f)],
         mag_filter=GL_NEAREST if mag_f == "point" else GL_LINEAR,
-        repeat=(address[0] == "wrap", address[1] == "wrap"),
+        address=(_ADDRESS[address[0]], _ADDRESS[address[1]], _ADDRESS[address[2]]),
         border=border,
         anisotropy=anisotropy,
     )
@@ -205,14 +207,26 @@ def _filter(value: Any) -> str:
     return "point" if name in ("point", "none") else "linear"
 
 
+# D3D9's texture address modes. MirrorOnce mirrors once about 0 and then clamps: GL 4.4's
+# mirror-clamp-to-edge.
+_ADDRESS = {
+    "wrap": GL_REPEAT,
+    "clamp": GL_CLAMP_TO_EDGE,
+    "border": GL_CLAMP_TO_BORDER,
+    "mirror": GL_MIRRORED_REPEAT,
+    "mirroronce": GL_MIRROR_CLAMP_TO_EDGE,
+}
+
+
 def _address(value: Any, state: SamplerState | None, axis: str) -> str:
     name = str(value).lower()
-    if name in ("wrap", "clamp", "border"):
+    if name in _ADDRESS:
         return name
     span = state.span if state else None
     raise FxError.at(
         Code.UNSUPPORTED,
-        f"Address{axis} = {name} is not supported yet (use Wrap, Clamp or Border)",
+        f"Address{axis} = {name} is not a texture address mode (use Wrap, Mirror, Clamp, "
+        "Border or MirrorOnce)",
         span,
     )
 

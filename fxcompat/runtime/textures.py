@@ -1,11 +1,12 @@
-"""GL textures from `TextureData`: 2D, 1D (a 2D texture one texel high), 3D and cube, each with
-every mip level exactly as given.
+"""GL textures from `TextureData` — 2D, 1D (a 2D texture one texel high), 3D and cube, each with
+every mip level exactly as given — and the GL sampler objects of sampler states.
 
 moderngl uploads level 0 of 3D and cube textures but has no call for their other levels, and a
 mip chain the driver generates would not be the content pipeline's (`content.textures`
 box-filters odd sizes exactly, a driver filters as it likes). So after moderngl allocates the
 chain, the remaining levels are written with `glTexSubImage3D`/`glTexSubImage2D`, called
-through EGL's `eglGetProcAddress` on the context moderngl made current.
+through EGL's `eglGetProcAddress` on the context moderngl made current. Sampler address modes
+moderngl cannot say (mirror, mirror once, one mode per axis) are set the same way.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ import numpy as np
 
 from fxcompat.content import TextureData
 from fxcompat.diagnostics import Code, FxError
+from fxcompat.runtime.states import GL_MIRROR_CLAMP_TO_EDGE, SamplerSettings
 
 _BLACK = np.array([0, 0, 0, 255], dtype=np.uint8)
 
@@ -27,6 +29,8 @@ GL_TEXTURE_CUBE_MAP = 0x8513
 GL_TEXTURE_CUBE_MAP_POSITIVE_X = 0x8515  # the six faces follow in CUBE_FACES order
 GL_RGBA = 0x1908
 GL_UNSIGNED_BYTE = 0x1401
+GL_TEXTURE_WRAP = (0x2802, 0x2803, 0x8072)  # S, T, R: D3D's U, V, W
+_MIRROR_ONCE_EXTENSIONS = ("GL_ARB_texture_mirror_clamp_to_edge", "GL_EXT_texture_mirror_clamp")
 
 # What each sampler dimension accepts: a 2D sampler reads a 1D texture (it is one), and a 1D
 # sampler reads any 2D image one texel high (a ramp loaded from a 256x1 PNG).
@@ -67,6 +71,32 @@ def upload_texture(ctx: Any, data: TextureData | None, dimension: str = "2D") ->
     for index, level in enumerate(levels[1:], start=1):
         _write_level(texture, data.dimension, index, level)
     return texture
+
+
+def make_sampler(ctx: Any, settings: SamplerSettings) -> Any:
+    """A GL sampler object with `settings`' filters, anisotropy, border and address modes."""
+    if GL_MIRROR_CLAMP_TO_EDGE in settings.address and not _has_mirror_once(ctx):
+        raise FxError.at(
+            Code.UNSUPPORTED,
+            "Address = MirrorOnce needs OpenGL 4.4 or GL_ARB_texture_mirror_clamp_to_edge, "
+            "which this driver lacks",
+        )
+    sampler = ctx.sampler(
+        filter=(settings.min_filter, settings.mag_filter), anisotropy=settings.anisotropy
+    )
+    if settings.border is not None:
+        sampler.border_color = settings.border
+    gl = _gl()
+    # moderngl (pinned at 5.13) keeps a Sampler's GL name in `_glo` and, unlike for textures,
+    # has no public `glo` for it.
+    name = sampler._glo
+    for pname, mode in zip(GL_TEXTURE_WRAP, settings.address, strict=True):
+        gl.glSamplerParameteri(name, pname, mode)
+    return sampler
+
+
+def _has_mirror_once(ctx: Any) -> bool:
+    return bool(ctx.version_code >= 440 or set(_MIRROR_ONCE_EXTENSIONS) & set(ctx.extensions))
 
 
 def _black(dimension: str) -> TextureData:
@@ -119,6 +149,7 @@ class _GL:
         self.glBindTexture = function("glBindTexture", u, u)
         self.glTexSubImage2D = function("glTexSubImage2D", u, i, i, i, i, i, u, u, p)
         self.glTexSubImage3D = function("glTexSubImage3D", u, i, i, i, i, i, i, i, u, u, p)
+        self.glSamplerParameteri = function("glSamplerParameteri", u, u, i)
 
 
 @functools.cache
