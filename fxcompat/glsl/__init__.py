@@ -242,6 +242,7 @@ def _adaptations(typed: TypedModule, interface: Interface, p: Pass) -> tuple[str
         notes.append(
             f"sampler {binding.sampler!r} reads texture parameter {binding.texture!r} "
             f"on unit {binding.unit}"
+            + (" as a 2D texture one texel high (1D)" if binding.dimension == "1D" else "")
         )
     return tuple(notes)
 
