@@ -174,6 +174,10 @@ class SamplerSettings:
     address: tuple[int, int, int]  # AddressU, V, W as GL wrap modes (GL_REPEAT ...)
     border: tuple[float, float, float, float] | None
     anisotropy: float
+    # Added to every lod (MipMapLodBias); the lod range (MaxMipLevel, D3D10's MinLOD/MaxLOD).
+    lod_bias: float = 0.0
+    min_lod: float = -1000.0
+    max_lod: float = 1000.0
 
 
 def resolve_sampler(state: SamplerState | None) -> SamplerSettings:
@@ -191,7 +195,13 @@ def resolve_sampler(state: SamplerState | None) -> SamplerSettings:
         in (str(fields.get("MinFilter", "")).lower(), str(fields.get("MagFilter", "")).lower())
         else 1.0
     )
+    # D3D9's MaxMipLevel names the largest level used: lods below it are clamped up to it.
+    limits = [float(fields[name]) for name in ("MaxMipLevel", "MinLOD") if name in fields]
+    min_lod = max(limits) if limits else -1000.0
     return SamplerSettings(
+        lod_bias=float(fields.get("MipMapLodBias", 0.0)),
+        min_lod=min_lod,
+        max_lod=float(fields.get("MaxLOD", 1000.0)),
         min_filter=_MIN_FILTERS[(min_f, mip_f)],
         mag_filter=GL_NEAREST if mag_f == "point" else GL_LINEAR,
         address=(_ADDRESS[address[0]], _ADDRESS[address[1]], _ADDRESS[address[2]]),

@@ -30,6 +30,7 @@ GL_TEXTURE_CUBE_MAP_POSITIVE_X = 0x8515  # the six faces follow in CUBE_FACES or
 GL_RGBA = 0x1908
 GL_UNSIGNED_BYTE = 0x1401
 GL_TEXTURE_WRAP = (0x2802, 0x2803, 0x8072)  # S, T, R: D3D's U, V, W
+GL_TEXTURE_LOD_BIAS = 0x8501
 _MIRROR_ONCE_EXTENSIONS = ("GL_ARB_texture_mirror_clamp_to_edge", "GL_EXT_texture_mirror_clamp")
 
 # What each sampler dimension accepts: a 2D sampler reads a 1D texture (it is one), and a 1D
@@ -82,7 +83,10 @@ def make_sampler(ctx: Any, settings: SamplerSettings) -> Any:
             "which this driver lacks",
         )
     sampler = ctx.sampler(
-        filter=(settings.min_filter, settings.mag_filter), anisotropy=settings.anisotropy
+        filter=(settings.min_filter, settings.mag_filter),
+        anisotropy=settings.anisotropy,
+        min_lod=settings.min_lod,
+        max_lod=settings.max_lod,
     )
     if settings.border is not None:
         sampler.border_color = settings.border
@@ -92,6 +96,8 @@ def make_sampler(ctx: Any, settings: SamplerSettings) -> Any:
     name = sampler._glo
     for pname, mode in zip(GL_TEXTURE_WRAP, settings.address, strict=True):
         gl.glSamplerParameteri(name, pname, mode)
+    if settings.lod_bias:
+        gl.glSamplerParameterf(name, GL_TEXTURE_LOD_BIAS, settings.lod_bias)
     return sampler
 
 
@@ -150,6 +156,7 @@ class _GL:
         self.glTexSubImage2D = function("glTexSubImage2D", u, i, i, i, i, i, u, u, p)
         self.glTexSubImage3D = function("glTexSubImage3D", u, i, i, i, i, i, i, i, u, u, p)
         self.glSamplerParameteri = function("glSamplerParameteri", u, u, i)
+        self.glSamplerParameterf = function("glSamplerParameterf", u, u, ctypes.c_float)
 
 
 @functools.cache
