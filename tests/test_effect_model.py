@@ -608,15 +608,17 @@ def test_runtime_pass_states_follow_the_typed_values() -> None:
     assert sink.items == []
     assert states.cull is None and states.depth_test is False and states.depth_write is False
     assert states.depth_func == "1" and states.blend is True
-    assert states.blend_func == (0x0302, 0x0303) and states.blend_op == 0x8008
+    # Without SeparateAlphaBlendEnable, alpha blends like colour.
+    assert states.blend_func == (0x0302, 0x0303, 0x0302, 0x0303)
+    assert states.blend_op == (0x8008, 0x8008)
 
 
 def test_runtime_reports_states_it_does_not_apply() -> None:
-    built, _ = model(effect("float Bias;", "FillMode = Wireframe; Foo = 1; CullMode = (Bias);"))
+    built, _ = model(effect("float Bias;", "ShadeMode = Flat; Foo = 1; CullMode = (Bias);"))
     sink = DiagnosticSink()
     resolve_pass_states(built.techniques[0].passes[0], sink)
     assert [d.message for d in sink.items] == [
-        "render state 'FillMode' is not applied yet",
+        "render state 'ShadeMode' is not applied yet",
         "render state 'CullMode' bound to 'Bias' is not applied yet",
     ]
 

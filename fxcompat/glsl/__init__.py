@@ -11,7 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from fxcompat.diagnostics import Code, Diagnostic, DiagnosticSink
-from fxcompat.effect.model import EffectModel, Pass, ShaderRef
+from fxcompat.effect.model import EffectModel, Pass, Reference, ShaderRef
 from fxcompat.glsl.generator import GLSL330, Naming
 from fxcompat.glsl.interface import (
     FIXED_FUNCTION_NOTE,
@@ -21,6 +21,7 @@ from fxcompat.glsl.interface import (
     SamplerBinding,
     Uniform,
     Varying,
+    alpha_test_condition,
     fixed_function_pixel,
     passthrough_vertex,
 )
@@ -128,7 +129,10 @@ def translate_pass(
         notes.append(PASSTHROUGH_NOTE)
     varyings = {v.semantic: v for v in interface.varyings}
     if p.pixel and ps_info:
-        fragment, ps_naming = _stage(model, p.pixel, ps_info, interface, sink, file_ids, varyings)
+        alpha_test = _alpha_test(p, sink)
+        fragment, ps_naming = _stage(
+            model, p.pixel, ps_info, interface, sink, file_ids, varyings, alpha_test
+        )
         renames.update(ps_naming.renames)
     else:
         fragment = fixed_function_pixel(varyings, interface)
@@ -146,6 +150,7 @@ def _stage(
     sink: DiagnosticSink,
     file_ids: dict[str, int],
     varyings: dict[str, Varying] | None,
+    alpha_test: str | None = None,
 ) -> tuple[str, Naming]:
     typed: TypedModule = model.typed
     parts = reachable(typed, info)
@@ -168,11 +173,28 @@ def _stage(
     if varyings is None:
         decls, main = wrapper.vertex_main(interface)
     else:
-        decls, main = wrapper.pixel_main(interface, varyings)
+        decls, main = wrapper.pixel_main(interface, varyings, alpha_test)
     body = "\n".join(functions)
     structs = [struct_text(s, naming) for s in parts.structs]
     sections = [helper_text(body), structs, globals_, decls, functions, main]
     return stage_text(generator.VERSION, sections), naming
+
+
+def _alpha_test(p: Pass, sink: DiagnosticSink) -> str | None:
+    """The pass's alpha test as a GLSL condition, or None when AlphaTestEnable is off."""
+    enable = p.state("AlphaTestEnable")
+    if enable is None or enable.value is not True:
+        return None
+    function, reference = p.state("AlphaFunc"), p.state("AlphaRef")
+    for state in (function, reference):
+        if state is not None and isinstance(state.value, Reference):
+            message = f"render state {state.name!r} bound to a parameter is not applied yet"
+            sink.warn(Code.UNSUPPORTED, message, state.span)
+            return None
+    ref = reference.value if reference is not None else 0
+    return alpha_test_condition(
+        str(function.value) if function else "always", int(ref) if isinstance(ref, int) else 0
+    )
 
 
 def _record_uniforms(

@@ -292,9 +292,11 @@ class EntryWrapper:
         return lines
 
     def pixel_main(
-        self, interface: Interface, varyings: dict[str, Varying]
+        self, interface: Interface, varyings: dict[str, Varying], alpha_test: str | None = None
     ) -> tuple[list[str], list[str]]:
-        """(declarations, main lines) for a pixel shader entry reading the VS varyings."""
+        """(declarations, main lines) for a pixel shader entry reading the VS varyings;
+        `alpha_test` is a condition on `o_COLOR0.a` (see `alpha_test_condition`) that a pixel
+        must pass or be discarded."""
         decls: list[str] = []
         declared: set[str] = set()
         fills = []
@@ -308,6 +310,8 @@ class EntryWrapper:
         stores = [
             line for slot in self._outputs() if (line := self._pixel_output(slot, interface, decls))
         ]
+        if alpha_test is not None and any(o.semantic == "COLOR0" for o in interface.outputs):
+            stores.append(f"if (!({alpha_test})) discard;")
         return decls, self._main(fills, stores)
 
     def _pixel_output(self, slot: _Slot, interface: Interface, decls: list[str]) -> str | None:
@@ -343,6 +347,36 @@ class EntryWrapper:
             self.sink.warn(Code.BAD_SEMANTIC, message, self.span)
             return f"{glsl_type(slot.type)}(0)"
         return _converted(varying.name, varying.type, slot.type)
+
+
+# D3D9's alpha test functions as GLSL comparisons of the pixel's alpha with AlphaRef.
+_ALPHA_COMPARE = {
+    "never": None,
+    "less": "<",
+    "equal": "==",
+    "lessequal": "<=",
+    "greater": ">",
+    "notequal": "!=",
+    "greaterequal": ">=",
+    "always": None,
+}
+
+
+def alpha_test_condition(function: str, reference: int) -> str:
+    """The GLSL condition a pixel passes D3D9's alpha test by (AlphaTestEnable, AlphaFunc,
+    AlphaRef), emulated in the pixel shader as GL 3.3 core has no alpha test.
+
+    D3D9 compares the alpha as the 8-bit value the reference is (0-255), so the alpha written
+    is clamped and rounded to 8 bits first: `AlphaRef = 128` with `Greater` keeps 0.5022 and
+    discards 0.5 (which rounds to 128).
+    """
+    if function == "never":
+        return "false"
+    op = _ALPHA_COMPARE.get(function)
+    if op is None:
+        return "true"
+    alpha = "floor(clamp(o_COLOR0.a, 0.0, 1.0) * 255.0 + 0.5)"
+    return f"{alpha} {op} {float_text(float(reference))}"
 
 
 def _constant(value: object, t: Type) -> str:

@@ -24,7 +24,7 @@ from fxcompat.glsl import PassGLSL
 from fxcompat.glsl.interface import HALF_PIXEL_UNIFORM
 from fxcompat.runtime import states as st
 from fxcompat.runtime.context import shared_context
-from fxcompat.runtime.textures import check_dimension, make_sampler, upload_texture
+from fxcompat.runtime.textures import GpuTexture, check_dimension, make_sampler, upload_texture
 from fxcompat.source import Span
 from fxcompat.types import Array, Kind, Sampler, Texture, kind_of
 
@@ -62,7 +62,7 @@ class EffectParameter:
         if isinstance(t, Sampler):
             raise FxError.at(Code.PARAMETER, f"{self.name!r} is a sampler; set its texture instead")
         if isinstance(t, Texture):
-            if value is not None and not isinstance(value, TextureData):
+            if value is not None and not isinstance(value, TextureData | GpuTexture):
                 raise FxError.at(
                     Code.PARAMETER, f"{self.name!r} expects a texture, not {type(value).__name__}"
                 )
@@ -133,7 +133,9 @@ class EffectPass:
         self.name = model.name
         self.annotations = model.annotations
         self._program: Any = None
-        self._vaos: dict[int, Any] = {}
+        # id(mesh) -> (mesh, vertex array); the mesh is held so its id cannot be reused by
+        # another mesh while the entry exists.
+        self._vaos: dict[int, tuple[MeshData, Any]] = {}
         self._samplers: list[Any] = []
         self.warnings = DiagnosticSink()
         self.states = st.resolve_pass_states(model, self.warnings)
@@ -168,7 +170,7 @@ class EffectPass:
         if self.glsl.interface.half_pixel_offset and HALF_PIXEL_UNIFORM in program:
             _, _, width, height = self.effect.ctx.viewport
             program[HALF_PIXEL_UNIFORM].value = (1.0 / width, 1.0 / height)
-        st.apply_pass_states(self.effect.ctx, self.states)
+        st.apply_pass_states(self.effect.ctx, self.states, self.effect.scissor_rectangle)
 
     def _sampler(self, binding: Any) -> Any:
         while len(self._samplers) <= binding.unit:
@@ -181,10 +183,11 @@ class EffectPass:
 
     def draw(self, mesh: MeshData) -> None:
         """Draw `mesh` with this pass (call `apply()` first, as in XNA)."""
-        vao = self._vaos.get(id(mesh))
-        if vao is None:
-            vao = self._vertex_array(mesh)
-            self._vaos[id(mesh)] = vao
+        cached = self._vaos.get(id(mesh))
+        if cached is None or cached[0] is not mesh:
+            cached = (mesh, self._vertex_array(mesh))
+            self._vaos[id(mesh)] = cached
+        vao = cached[1]
         vao.render()
 
     def _vertex_array(self, mesh: MeshData) -> Any:
@@ -243,6 +246,9 @@ class Effect:
         )
         self.techniques = TechniqueCollection([self._technique(t) for t in self.model.techniques])
         self.current_technique = self.techniques[0]
+        # XNA's GraphicsDevice.ScissorRectangle: (x, y from the top, width, height) that a pass
+        # with ScissorTestEnable = true clips to; None is the whole viewport.
+        self.scissor_rectangle: tuple[int, int, int, int] | None = None
         self._textures: dict[tuple[str, str], tuple[int, Any]] = {}
 
     def _technique(self, technique: Any) -> EffectTechnique:
@@ -271,6 +277,15 @@ class Effect:
         "2D", "3D", "CUBE"); unset textures sample opaque black."""
         parameter = self.parameters[name] if name and name in self.parameters else None
         data = parameter.value if parameter else None
+        if isinstance(data, GpuTexture):
+            check_dimension(data, dimension, name or "")
+            if getattr(data, "framebuffer", None) is self.ctx.fbo:
+                raise FxError.at(
+                    Code.PARAMETER,
+                    f"texture parameter {name!r} is the render target being drawn into; "
+                    "draw into another target and sample this one in a later pass",
+                )
+            return data.texture
         version = parameter.version if parameter else -1
         key = (name or "", dimension)
         cached = self._textures.get(key)

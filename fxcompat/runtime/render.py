@@ -1,6 +1,7 @@
-"""Offscreen rendering: a colour + depth framebuffer, drawing every pass of a technique, and
-reading the pixels back as numpy with row 0 the top row (D3D's order, which the vertex shader's
-y flip gives the framebuffer directly, so no flip on read-back).
+"""Offscreen rendering: render targets (RGBA8/16F/32F colour, depth-stencil, multisampling,
+sampled by later passes), drawing every pass of a technique, and reading the pixels back as
+numpy with row 0 the top row (D3D's order, which the vertex shader's y flip gives the
+framebuffer directly, so no flip on read-back).
 """
 
 from __future__ import annotations
@@ -12,49 +13,155 @@ import numpy.typing as npt
 
 from fxcompat.content import MeshData
 from fxcompat.runtime.effect import Effect
+from fxcompat.runtime.gl import delete_name, gen_name, gl
 from fxcompat.runtime.states import restore_default_states
 
 # XNA's template clears to CornflowerBlue; tests use transparent black so the silhouette shows.
 CORNFLOWER_BLUE = (100 / 255, 149 / 255, 237 / 255, 1.0)
 
 
-class RenderTarget:
-    """An RGBA colour buffer (RGBA8, or RGBA32F with `float32=True`: shader results unclamped
-    and unrounded, for checking numbers) with a 24-bit depth buffer on `ctx`."""
+# Colour formats a target can have: moderngl dtype and what read() returns.
+FORMATS = {"rgba8": ("f1", np.uint8), "rgba16f": ("f2", np.float32), "rgba32f": ("f4", np.float32)}
+_MAX_SIDE = 16384
 
-    def __init__(self, ctx: Any, size: tuple[int, int], float32: bool = False):
+GL_FRAMEBUFFER, GL_RENDERBUFFER = 0x8D40, 0x8D41
+GL_COLOR_ATTACHMENT0, GL_DEPTH_STENCIL_ATTACHMENT = 0x8CE0, 0x821A
+GL_DEPTH24_STENCIL8, GL_TEXTURE_2D = 0x88F0, 0x0DE1
+GL_STENCIL_BUFFER_BIT = 0x0400
+# Framebuffer names RenderTargets have deleted, so none is bound again after its release.
+_RELEASED: set[int] = set()
+
+
+class RenderTarget:
+    """A colour buffer with a 24-bit depth and 8-bit stencil buffer on `ctx`, like an XNA
+    RenderTarget2D with DepthFormat.Depth24Stencil8.
+
+    `format` is "rgba8", "rgba16f" or "rgba32f" (float targets keep shader results unclamped;
+    `float32=True` is "rgba32f"). `samples` > 0 renders multisampled and resolves on read. Row 0
+    of `read()` is the top row (D3D's order), and `texture` is the colour as a GL texture in
+    the same orientation, so a later pass can sample it with D3D UVs: set it as the value of
+    a texture parameter (`parameters["Scene"].set_value(target)`), as XNA samples a
+    RenderTarget2D.
+    """
+
+    def __init__(
+        self,
+        ctx: Any,
+        size: tuple[int, int],
+        float32: bool = False,
+        *,
+        format: str | None = None,
+        samples: int = 0,
+    ):
         width, height = size
-        if not (0 < width <= 16384 and 0 < height <= 16384):
-            raise ValueError(f"render size must be 1..16384 pixels per side, not {size}")
+        if not (0 < width <= _MAX_SIDE and 0 < height <= _MAX_SIDE):
+            raise ValueError(f"render size must be 1..{_MAX_SIDE} pixels per side, not {size}")
+        chosen = format or ("rgba32f" if float32 else "rgba8")
+        if chosen not in FORMATS:
+            raise ValueError(f"format must be one of {', '.join(FORMATS)}, not {chosen!r}")
+        if samples < 0 or samples > ctx.max_samples:
+            raise ValueError(f"samples must be 0..{ctx.max_samples}, not {samples}")
         self.ctx = ctx
+        self.name = "render target"
+        self.dimension = "2D"
         # Rebound on release: moderngl re-binds its current framebuffer when it creates the
         # next one, and GL must never be left pointing at a deleted framebuffer.
         self.previous = ctx.detect_framebuffer()
         self.size = (width, height)
-        self.float32 = float32
-        self.color = ctx.renderbuffer((width, height), 4, dtype="f4" if float32 else "f1")
-        self.depth = ctx.depth_renderbuffer((width, height))
-        self.framebuffer = ctx.framebuffer(
-            color_attachments=[self.color], depth_attachment=self.depth
+        self.format = chosen
+        self.float32 = chosen != "rgba8"
+        self.samples = samples
+        dtype = FORMATS[chosen][0]
+        # The colour to sample and read: a texture; a multisampled target draws into a
+        # renderbuffer and resolves into it.
+        self.color = ctx.texture((width, height), 4, dtype=dtype)
+        self.color.filter = (0x2601, 0x2601)  # GL_LINEAR: sampled with the sampler's states
+        drawn = (
+            ctx.renderbuffer((width, height), 4, samples=samples, dtype=dtype) if samples else None
         )
+        self._multisampled = drawn
+        self._depth_stencil, self._framebuffer_name = _depth_stencil_framebuffer(
+            drawn if drawn is not None else self.color, (width, height), samples
+        )
+        self.framebuffer = ctx.detect_framebuffer(self._framebuffer_name)
+        _RELEASED.discard(self._framebuffer_name)  # GL may hand out a deleted name again
+        self._resolved = ctx.framebuffer(color_attachments=[self.color]) if samples else None
+        self.previous.use()
 
-    def clear(self, color: tuple[float, float, float, float]) -> None:
+    width = property(lambda self: self.size[0])
+    height = property(lambda self: self.size[1])
+    depth = property(lambda self: 1)
+
+    @property
+    def texture(self) -> Any:
+        """The colour as a GL texture (resolved first if multisampled)."""
+        self._resolve()
+        return self.color
+
+    def use(self) -> None:
+        self.framebuffer.use()
+
+    def clear(self, color: tuple[float, float, float, float], stencil: int = 0) -> None:
         self.framebuffer.use()
         self.framebuffer.clear(*color, depth=1.0)
+        runtime_gl = gl()
+        runtime_gl.glClearStencil(stencil)
+        runtime_gl.glClear(GL_STENCIL_BUFFER_BIT)
 
     def read(self) -> npt.NDArray[Any]:
         """(height, width, 4) uint8 (float32 for a float target), row 0 = top of the image."""
+        self._resolve()
         width, height = self.size
-        if self.float32:
-            data = self.framebuffer.read(components=4, alignment=1, dtype="f4")
-            return np.frombuffer(data, dtype=np.float32).reshape(height, width, 4).copy()
-        data = self.framebuffer.read(components=4, alignment=1)
-        return np.frombuffer(data, dtype=np.uint8).reshape(height, width, 4).copy()
+        source = self._resolved if self._resolved is not None else self.framebuffer
+        dtype, result = FORMATS[self.format]
+        data = source.read(components=4, alignment=1, dtype=dtype)
+        stored = {"f1": np.uint8, "f2": np.float16, "f4": np.float32}[dtype]
+        pixels = np.frombuffer(data, dtype=stored).reshape(height, width, 4)
+        return pixels.astype(result)
+
+    def _resolve(self) -> None:
+        if self._resolved is not None:
+            self.ctx.copy_framebuffer(self._resolved, self.framebuffer)
 
     def release(self) -> None:
-        self.previous.use()
-        for resource in (self.framebuffer, self.color, self.depth):
-            resource.release()
+        # The framebuffer bound before this target, unless that was a target released since
+        # (targets may be released in any order): then GL's default framebuffer.
+        if self.previous.glo in _RELEASED:
+            self.ctx.detect_framebuffer(0).use()
+        else:
+            self.previous.use()
+        _RELEASED.add(self._framebuffer_name)
+        runtime_gl = gl()
+        delete_name(runtime_gl.glDeleteFramebuffers, self._framebuffer_name)
+        delete_name(runtime_gl.glDeleteRenderbuffers, self._depth_stencil)
+        for resource in (self._resolved, self._multisampled, self.color):
+            if resource is not None:
+                resource.release()
+
+
+def _depth_stencil_framebuffer(color: Any, size: tuple[int, int], samples: int) -> tuple[int, int]:
+    """(depth-stencil renderbuffer, framebuffer) GL names around `color` (a moderngl texture or
+    renderbuffer). moderngl makes depth-only buffers, so these two are made directly."""
+    runtime_gl = gl()
+    depth_stencil = gen_name(runtime_gl.glGenRenderbuffers)
+    runtime_gl.glBindRenderbuffer(GL_RENDERBUFFER, depth_stencil)
+    runtime_gl.glRenderbufferStorageMultisample(
+        GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, *size
+    )
+    framebuffer = gen_name(runtime_gl.glGenFramebuffers)
+    runtime_gl.glBindFramebuffer(GL_FRAMEBUFFER, framebuffer)
+    if samples:
+        runtime_gl.glFramebufferRenderbuffer(
+            GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color.glo
+        )
+    else:
+        runtime_gl.glFramebufferTexture2D(
+            GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color.glo, 0
+        )
+    runtime_gl.glFramebufferRenderbuffer(
+        GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_stencil
+    )
+    return depth_stencil, framebuffer
 
 
 def render_effect(

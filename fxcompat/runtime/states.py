@@ -1,10 +1,13 @@
 """Pass render states and sampler states, D3D9 names to GL.
 
-Covers what a pass of this issue's effects sets (cull mode, depth test and write, depth
-function, alpha blending with D3D blend factors) and XNA's defaults where a pass says nothing
-(cull counter-clockwise faces, depth on with LessEqual, blending off). A state fxcompat does not
-model yet is reported by name rather than ignored silently. Sampler states: filters and wrap /
-clamp / border addressing.
+Render states: cull mode, depth test/write/function and bias, blending (separate alpha, blend
+factor colour, every blend op), colour write masks per render target, fill mode, scissor test,
+stencil (two-sided too), with XNA's defaults where a pass says nothing (cull counter-clockwise
+faces, depth on with LessEqual, blending off, all channels written). Alpha test is emulated in
+the pixel shader (`glsl.interface.alpha_test_condition`). A state fxcompat does not model is
+reported by name rather than ignored silently. `apply_pass_states` sets a pass's state and
+`restore_default_states` puts the device back afterwards; GL calls moderngl lacks go through
+`runtime.gl`. Sampler states: filters, address modes, lod bias and clamps, anisotropy.
 """
 
 from __future__ import annotations
@@ -53,6 +56,33 @@ _BLEND_OPS = {
     "min": 0x8007,
     "max": 0x8008,
 }
+_BLEND_FACTORS.update(blendfactor=0x8001, invblendfactor=0x8002)  # constant colour factors
+_STENCIL_OPS = {
+    "keep": 0x1E00,
+    "zero": 0,
+    "replace": 0x1E01,
+    "incrsat": 0x1E02,
+    "decrsat": 0x1E03,
+    "invert": 0x150A,
+    "incr": 0x8507,  # D3D's Incr and Decr wrap around
+    "decr": 0x8508,
+}
+_COMPARE = {
+    "never": GL_NEVER,
+    "less": GL_LESS,
+    "equal": GL_EQUAL,
+    "lessequal": GL_LEQUAL,
+    "greater": GL_GREATER,
+    "notequal": GL_NOTEQUAL,
+    "greaterequal": GL_GEQUAL,
+    "always": GL_ALWAYS,
+}
+_COLOR_CHANNELS = ("red", "green", "blue", "alpha")
+# D3D9's DepthBias is in depth units; GL's polygon offset counts units of the depth buffer's
+# resolution, 2^-24 for the 24-bit depth buffer of every RenderTarget.
+_DEPTH_UNITS = float(1 << 24)
+# Applied in the pixel shader (glsl.interface.alpha_test_condition), so nothing to set here.
+_IN_THE_SHADER = {"alphatestenable", "alphafunc", "alpharef"}
 MODELLED = {
     "cullmode",
     "zenable",
@@ -62,7 +92,53 @@ MODELLED = {
     "srcblend",
     "destblend",
     "blendop",
+    "separatealphablendenable",
+    "srcblendalpha",
+    "destblendalpha",
+    "blendopalpha",
+    "blendfactor",
+    "colorwriteenable",
+    "colorwriteenable1",
+    "colorwriteenable2",
+    "colorwriteenable3",
+    "fillmode",
+    "depthbias",
+    "slopescaledepthbias",
+    "scissortestenable",
+    "stencilenable",
+    "stencilfunc",
+    "stencilref",
+    "stencilmask",
+    "stencilwritemask",
+    "stencilfail",
+    "stencilzfail",
+    "stencilpass",
+    "twosidedstencilmode",
+    "ccw_stencilfunc",
+    "ccw_stencilfail",
+    "ccw_stencilzfail",
+    "ccw_stencilpass",
+    *_IN_THE_SHADER,
 }
+
+
+@dataclass(frozen=True, slots=True)
+class StencilSide:
+    # One face's stencil test: compare function, and the ops on stencil fail, depth fail, pass.
+    func: int
+    fail: int
+    zfail: int
+    zpass: int
+
+
+@dataclass(frozen=True, slots=True)
+class Stencil:
+    # D3D's front (clockwise) faces are GL's front after the y flip; CCW_* are GL's back.
+    front: StencilSide
+    back: StencilSide
+    ref: int
+    mask: int
+    write_mask: int
 
 
 @dataclass(frozen=True, slots=True)
@@ -73,8 +149,14 @@ class PassStates:
     depth_write: bool
     depth_func: str
     blend: bool
-    blend_func: tuple[int, int]
-    blend_op: int
+    blend_func: tuple[int, int, int, int]  # source, destination colour; source, destination alpha
+    blend_op: tuple[int, int]  # colour, alpha
+    blend_color: tuple[float, float, float, float] = (1.0, 1.0, 1.0, 1.0)
+    color_masks: tuple[tuple[bool, bool, bool, bool], ...] = ((True,) * 4,) * 4
+    fill: str = "solid"  # 'solid', 'wireframe', 'point'
+    depth_bias: tuple[float, float] = (0.0, 0.0)  # GL polygon offset (factor, units)
+    scissor: bool = False
+    stencil: Stencil | None = None
 
 
 def resolve_pass_states(p: Pass, sink: DiagnosticSink) -> PassStates:
@@ -96,18 +178,73 @@ def resolve_pass_states(p: Pass, sink: DiagnosticSink) -> PassStates:
             sink.warn(Code.UNSUPPORTED, message, state.span)
         else:
             values[state.name.lower()] = state.value
+    colour = (_factor(values.get("srcblend", "one")), _factor(values.get("destblend", "zero")))
+    colour_op = _BLEND_OPS.get(str(values.get("blendop", "add")), 0x8006)
+    separate = _flag(values.get("separatealphablendenable", False))
+    alpha = (
+        (_factor(values.get("srcblendalpha", "one")), _factor(values.get("destblendalpha", "zero")))
+        if separate
+        else colour
+    )
+    alpha_op = _BLEND_OPS.get(str(values.get("blendopalpha", "add")), 0x8006)
+    slope = float(values.get("slopescaledepthbias", 0.0))
     return PassStates(
         cull=_cull(values.get("cullmode", "ccw")),
         depth_test=_flag(values.get("zenable", True)),
         depth_write=_flag(values.get("zwriteenable", True)),
         depth_func=_DEPTH_FUNCS.get(str(values.get("zfunc", "lessequal")), "<="),
         blend=_flag(values.get("alphablendenable", False)),
-        blend_func=(
-            _factor(values.get("srcblend", "one")),
-            _factor(values.get("destblend", "zero")),
+        blend_func=(*colour, *alpha),
+        blend_op=(colour_op, alpha_op if separate else colour_op),
+        blend_color=_rgba(values.get("blendfactor"), (1.0, 1.0, 1.0, 1.0)),
+        color_masks=tuple(
+            _color_mask(values.get("colorwriteenable" + ("" if i == 0 else str(i))))
+            for i in range(4)
         ),
-        blend_op=_BLEND_OPS.get(str(values.get("blendop", "add")), 0x8006),
+        fill=str(values.get("fillmode", "solid")),
+        depth_bias=(slope, float(values.get("depthbias", 0.0)) * _DEPTH_UNITS),
+        scissor=_flag(values.get("scissortestenable", False)),
+        stencil=_stencil(values) if _flag(values.get("stencilenable", False)) else None,
     )
+
+
+def _stencil(values: dict[str, Any]) -> Stencil:
+    def side(prefix: str, fallback: StencilSide | None) -> StencilSide:
+        if fallback is not None and not _flag(values.get("twosidedstencilmode", False)):
+            return fallback
+        return StencilSide(
+            func=_COMPARE.get(str(values.get(f"{prefix}stencilfunc", "always")), GL_ALWAYS),
+            fail=_STENCIL_OPS.get(str(values.get(f"{prefix}stencilfail", "keep")), 0x1E00),
+            zfail=_STENCIL_OPS.get(str(values.get(f"{prefix}stencilzfail", "keep")), 0x1E00),
+            zpass=_STENCIL_OPS.get(str(values.get(f"{prefix}stencilpass", "keep")), 0x1E00),
+        )
+
+    front = side("", None)
+    return Stencil(
+        front=front,
+        back=side("ccw_", front),
+        ref=int(values.get("stencilref", 0)),
+        mask=int(values.get("stencilmask", 0xFFFFFFFF)) & 0xFFFFFFFF,
+        write_mask=int(values.get("stencilwritemask", 0xFFFFFFFF)) & 0xFFFFFFFF,
+    )
+
+
+def _color_mask(value: Any) -> tuple[bool, bool, bool, bool]:
+    """ColorWriteEnable: the model gives the set of channel names (default: all four)."""
+    if not isinstance(value, frozenset | set):
+        return (True, True, True, True)
+    return (
+        "red" in value,
+        "green" in value,
+        "blue" in value,
+        "alpha" in value,
+    )
+
+
+def _rgba(
+    value: Any, default: tuple[float, float, float, float]
+) -> tuple[float, float, float, float]:
+    return (value.r, value.g, value.b, value.a) if isinstance(value, Color) else default
 
 
 def _flag(value: Any) -> bool:
@@ -124,10 +261,21 @@ def _factor(value: Any) -> int:
     return _BLEND_FACTORS.get(str(value), 1)
 
 
-def apply_pass_states(ctx: Any, states: PassStates) -> None:
-    """Set `states` on a moderngl context (culling, depth, blending)."""
+GL_STENCIL_TEST, GL_SCISSOR_TEST, GL_FRONT, GL_BACK = 0x0B90, 0x0C11, 0x0404, 0x0405
+GL_FRONT_AND_BACK, GL_POINT, GL_LINE, GL_FILL = 0x0408, 0x1B00, 0x1B01, 0x1B02
+_POLYGON_MODES = {"point": GL_POINT, "wireframe": GL_LINE, "solid": GL_FILL}
+
+
+def apply_pass_states(
+    ctx: Any, states: PassStates, scissor: tuple[int, int, int, int] | None = None
+) -> None:
+    """Set `states` on a moderngl context; `scissor` is the rectangle (x, y from the top, w,
+    h) a ScissorTestEnable pass clips to (None: the whole viewport, XNA's default)."""
     import moderngl
 
+    from fxcompat.runtime.gl import gl
+
+    runtime_gl = gl()
     flags = 0
     if states.cull is not None:
         flags |= moderngl.CULL_FACE
@@ -140,19 +288,50 @@ def apply_pass_states(ctx: Any, states: PassStates) -> None:
         flags |= moderngl.BLEND
         ctx.blend_func = states.blend_func
         ctx.blend_equation = states.blend_op
+        runtime_gl.glBlendColor(*states.blend_color)
     ctx.enable_only(flags)
-    ctx.depth_mask = states.depth_write
+    # moderngl's Context has no depth mask (assigning one only sets a Python attribute).
+    runtime_gl.glDepthMask(states.depth_write)
+    for index, mask in enumerate(states.color_masks):
+        runtime_gl.glColorMaski(index, *mask)
+    runtime_gl.glPolygonMode(GL_FRONT_AND_BACK, _POLYGON_MODES.get(states.fill, GL_FILL))
+    ctx.polygon_offset = states.depth_bias
+    if states.scissor:
+        # Image row 0 is GL window row 0 (the y flip), so D3D's top-left rectangle is GL's.
+        ctx.scissor = scissor if scissor is not None else ctx.viewport
+    if states.stencil is not None:
+        _apply_stencil(runtime_gl, states.stencil)
+
+
+def _apply_stencil(runtime_gl: Any, stencil: Stencil) -> None:
+    runtime_gl.glEnable(GL_STENCIL_TEST)
+    for face, side in ((GL_FRONT, stencil.front), (GL_BACK, stencil.back)):
+        runtime_gl.glStencilFuncSeparate(face, side.func, stencil.ref, stencil.mask)
+        runtime_gl.glStencilOpSeparate(face, side.fail, side.zfail, side.zpass)
+        runtime_gl.glStencilMaskSeparate(face, stencil.write_mask)
 
 
 def restore_default_states(ctx: Any) -> None:
     """Back to XNA's device defaults after a pass."""
     import moderngl
 
+    from fxcompat.runtime.gl import gl
+
+    runtime_gl = gl()
     ctx.enable_only(moderngl.DEPTH_TEST | moderngl.CULL_FACE)
     ctx.front_face = "ccw"
     ctx.cull_face = "back"
     ctx.depth_func = "<="
-    ctx.depth_mask = True
+    runtime_gl.glDepthMask(True)
+    ctx.blend_func = (1, 0)
+    ctx.blend_equation = 0x8006
+    ctx.polygon_offset = (0.0, 0.0)
+    ctx.scissor = None
+    for index in range(4):
+        runtime_gl.glColorMaski(index, 1, 1, 1, 1)
+    runtime_gl.glPolygonMode(GL_FRONT_AND_BACK, GL_FILL)
+    runtime_gl.glDisable(GL_STENCIL_TEST)
+    runtime_gl.glStencilMaskSeparate(GL_FRONT_AND_BACK, 0xFFFFFFFF)
 
 
 # ---- samplers ----------------------------------------------------------------------------------

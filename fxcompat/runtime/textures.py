@@ -4,21 +4,20 @@ every mip level exactly as given — and the GL sampler objects of sampler state
 moderngl uploads level 0 of 3D and cube textures but has no call for their other levels, and a
 mip chain the driver generates would not be the content pipeline's (`content.textures`
 box-filters odd sizes exactly, a driver filters as it likes). So after moderngl allocates the
-chain, the remaining levels are written with `glTexSubImage3D`/`glTexSubImage2D`, called
-through EGL's `eglGetProcAddress` on the context moderngl made current. Sampler address modes
-moderngl cannot say (mirror, mirror once, one mode per axis) are set the same way.
+chain, the remaining levels are written with `glTexSubImage3D`/`glTexSubImage2D` (`runtime.gl`).
+Sampler address modes moderngl cannot say (mirror, mirror once, one mode per axis) and the lod
+bias are set the same way.
 """
 
 from __future__ import annotations
 
-import ctypes
-import functools
-from typing import Any
+from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
 from fxcompat.content import TextureData
 from fxcompat.diagnostics import Code, FxError
+from fxcompat.runtime.gl import gl as runtime_gl
 from fxcompat.runtime.states import GL_MIRROR_CLAMP_TO_EDGE, SamplerSettings
 
 _BLACK = np.array([0, 0, 0, 255], dtype=np.uint8)
@@ -39,7 +38,28 @@ _ACCEPTS = {"1D": ("1D", "2D"), "2D": ("2D", "1D"), "3D": ("3D",), "CUBE": ("CUB
 _SPELLED = {"1D": "a 1D", "2D": "a 2D", "3D": "a 3D (volume)", "CUBE": "a cube"}
 
 
-def check_dimension(data: TextureData, dimension: str, parameter: str) -> None:
+@runtime_checkable
+class GpuTexture(Protocol):
+    """A texture already on the GPU, such as a `RenderTarget`: a texture parameter can take it
+    as its value (as XNA samples a RenderTarget2D) and it is bound without an upload."""
+
+    name: str
+    dimension: str
+
+    @property
+    def texture(self) -> Any: ...
+
+    @property
+    def width(self) -> int: ...
+
+    @property
+    def height(self) -> int: ...
+
+    @property
+    def depth(self) -> int: ...
+
+
+def check_dimension(data: TextureData | GpuTexture, dimension: str, parameter: str) -> None:
     """FxError (E0200) unless a sampler of `dimension` can read `data`."""
     fits = data.dimension in _ACCEPTS[dimension]
     if fits and dimension == "1D" and data.height != 1:
@@ -90,7 +110,7 @@ def make_sampler(ctx: Any, settings: SamplerSettings) -> Any:
     )
     if settings.border is not None:
         sampler.border_color = settings.border
-    gl = _gl()
+    gl = runtime_gl()
     # moderngl (pinned at 5.13) keeps a Sampler's GL name in `_glo` and, unlike for textures,
     # has no public `glo` for it.
     name = sampler._glo
@@ -114,7 +134,7 @@ def _write_level(texture: Any, dimension: str, index: int, level: np.ndarray) ->
     if dimension in ("1D", "2D"):
         texture.write(level.tobytes(), level=index)
         return
-    gl = _gl()
+    gl = runtime_gl()
     gl.glActiveTexture(GL_TEXTURE0)
     if dimension == "3D":
         depth, height, width = level.shape[:3]
@@ -129,36 +149,3 @@ def _write_level(texture: Any, dimension: str, index: int, level: np.ndarray) ->
             gl.glTexSubImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, index, 0, 0, size, size,
                                GL_RGBA, GL_UNSIGNED_BYTE, pixels.ctypes.data)  # fmt: skip
     gl.glBindTexture(GL_TEXTURE_3D if dimension == "3D" else GL_TEXTURE_CUBE_MAP, 0)
-
-
-class _GL:
-    """The few GL entry points moderngl does not wrap, looked up once."""
-
-    def __init__(self) -> None:
-        try:
-            egl = ctypes.CDLL("libEGL.so.1")
-        except OSError as exc:
-            raise FxError.at(
-                Code.DRIVER, f"cannot load libEGL to upload mip levels ({exc})"
-            ) from None
-        egl.eglGetProcAddress.restype = ctypes.c_void_p
-        egl.eglGetProcAddress.argtypes = [ctypes.c_char_p]
-        u, i, p = ctypes.c_uint, ctypes.c_int, ctypes.c_void_p
-
-        def function(name: str, *args: Any) -> Any:
-            address = egl.eglGetProcAddress(name.encode())
-            if not address:
-                raise FxError.at(Code.DRIVER, f"the OpenGL driver has no {name}")
-            return ctypes.CFUNCTYPE(None, *args)(address)
-
-        self.glActiveTexture = function("glActiveTexture", u)
-        self.glBindTexture = function("glBindTexture", u, u)
-        self.glTexSubImage2D = function("glTexSubImage2D", u, i, i, i, i, i, u, u, p)
-        self.glTexSubImage3D = function("glTexSubImage3D", u, i, i, i, i, i, i, i, u, u, p)
-        self.glSamplerParameteri = function("glSamplerParameteri", u, u, i)
-        self.glSamplerParameterf = function("glSamplerParameterf", u, u, ctypes.c_float)
-
-
-@functools.cache
-def _gl() -> _GL:
-    return _GL()

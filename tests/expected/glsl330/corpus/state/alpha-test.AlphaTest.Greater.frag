@@ -15,4 +15,5 @@ void main()
 {
     vec4 fx_result = StatePS();
     o_COLOR0 = fx_result;
+    if (!(floor(clamp(o_COLOR0.a, 0.0, 1.0) * 255.0 + 0.5) > 128.0)) discard;
 }
