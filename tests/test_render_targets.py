@@ -40,7 +40,10 @@ technique Quad
 {passes}
 }}
 """
-PASS = "    pass P{index} {{ {states} VertexShader = compile vs_2_0 VS(); PixelShader = compile ps_2_0 PS(); }}"
+PASS = (
+    "    pass P{index} {{ {states} "
+    "VertexShader = compile vs_2_0 VS(); PixelShader = compile ps_2_0 PS(); }}"
+)
 
 
 def quad_effect(ctx: Any, pixel: str, passes: tuple[str, ...] = ("",)) -> Effect:
