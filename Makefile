@@ -39,6 +39,7 @@ bench: setup
 	$(BIN)/python bench/corpus.py
 	$(BIN)/python bench/frontend.py
 	$(BIN)/python bench/preprocess.py
+	$(BIN)/python bench/runtime.py
 
 fuzz: setup
 	$(BIN)/python -m tests.fuzzing --seed 1 --count 20000

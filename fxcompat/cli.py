@@ -14,7 +14,7 @@ import sys
 import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import numpy.typing as npt
@@ -25,7 +25,11 @@ from fxcompat.effect.report import PassUse, describe, render_text
 from fxcompat.files import write_bytes_atomically, write_text_atomically
 from fxcompat.glsl import PassGLSL, Translation
 
+if TYPE_CHECKING:  # imported when rendering: fxcompat.scene loads the GL runtime
+    from fxcompat.scene_file import Scene, Value
+
 STAGES = ("preprocess", "parse", "typed", "glsl")
+FORMATS = ("png", "npy")  # the same as fxcompat.scene_file.FORMATS
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -65,12 +69,14 @@ def _parser() -> argparse.ArgumentParser:
     inspect.add_argument("--json", action="store_true", help="print it as JSON")
     inspect.set_defaults(handler=run_inspect)
 
-    render = commands.add_parser("render", help="render the effect on a model to a PNG")
-    _add_effect_arguments(render)
+    render = commands.add_parser(
+        "render", help="render an effect on a model, or a scene file, to a PNG or .npy file"
+    )
+    _add_effect_arguments(render, "the .fx file, or a scene file (.toml, see docs/scenes.md)")
     render.add_argument(
         "--model",
-        required=True,
-        help="model file (OBJ, glTF/GLB, PLY, STL, OFF) or 'sphere' / 'torus'",
+        help="model file (OBJ, glTF/GLB, PLY, STL, OFF), 'sphere', 'torus', or 'quad' "
+        "(the full-screen quad in clip space)",
     )
     render.add_argument("--texture", action="append", default=[], metavar="NAME=PATH")
     render.add_argument(
@@ -78,30 +84,42 @@ def _parser() -> argparse.ArgumentParser:
         action="append",
         default=[],
         metavar="NAME=VALUE",
-        help="parameter value: a number or comma-separated numbers",
+        help="parameter value: a number, true/false, or comma-separated numbers "
+        "(a matrix row after row)",
+    )
+    render.add_argument(
+        "--params",
+        action="append",
+        default=[],
+        type=Path,
+        metavar="FILE.json",
+        help='parameter values from a JSON object {"Name": value}; --set wins over it',
     )
     render.add_argument("--technique", help="technique name (default: the first)")
-    render.add_argument("--size", default="512x512", metavar="WxH")
+    render.add_argument("--size", metavar="WxH", help="output size (default 512x512)")
     render.add_argument(
-        "--clear",
-        default="0.392,0.584,0.929,1",
-        metavar="R,G,B,A",
-        help="background colour (default XNA's CornflowerBlue)",
+        "--clear", metavar="R,G,B,A", help="background colour (default XNA's CornflowerBlue)"
     )
     render.add_argument(
         "--keep-alpha",
         action="store_true",
         help="keep the alpha the shader wrote (default: opaque, as a screen shows)",
     )
+    render.add_argument(
+        "--format",
+        choices=FORMATS,
+        help="png (RGBA8) or npy (the RGBA32F pixels as h x w x 4 float32); "
+        "default: from the output's suffix",
+    )
     render.add_argument("--timings", action="store_true", help="print the time of each stage")
-    render.add_argument("-o", "--output", type=Path, required=True, help="PNG file to write")
+    render.add_argument("-o", "--output", type=Path, required=True, help="file to write")
     _add_half_pixel_argument(render)
     render.set_defaults(handler=run_render)
     return parser
 
 
-def _add_effect_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("effect", type=Path, help="the .fx file")
+def _add_effect_arguments(parser: argparse.ArgumentParser, help: str = "the .fx file") -> None:
+    parser.add_argument("effect", type=Path, help=help)
     parser.add_argument("-D", dest="defines", action="append", default=[], metavar="NAME[=VALUE]")
     parser.add_argument(
         "-I", dest="include_dirs", action="append", default=[], type=Path, metavar="DIR"
@@ -232,33 +250,25 @@ def pass_uses(translation: Translation) -> dict[tuple[str, str], PassUse]:
 
 
 def run_render(args: argparse.Namespace) -> int:
-    from fxcompat.runtime import Effect, render_effect
+    from fxcompat.scene import bind_effect, compile_scene, draw_scene, load_content
 
     timings: dict[str, float] = {}
     start = time.perf_counter()
-    compiled = _compile(args)
+    scene = _scene(args)
+    fmt = output_format(scene.format, args.output)
+    compiled = compile_scene(scene, half_pixel_offset=args.d3d9_half_pixel)
+    _print_warnings(compiled.warnings)
     timings.update(compiled.timings)
-    size = parse_size(args.size)
-    clear = parse_numbers(args.clear, "--clear", 4)
     mark = time.perf_counter()
-    mesh = _model(args.model)
-    textures = {name: _texture(path) for name, path in map(_pair, args.texture)}
+    content = load_content(scene)
     timings["content"] = time.perf_counter() - mark
     mark = time.perf_counter()
-    effect = Effect(compiled)
-    if args.technique:
-        effect.current_technique = effect.techniques[args.technique]
-    explicit = set_parameters(effect, args.set, textures)
-    set_default_camera(effect, size, explicit)
-    image = render_effect(effect, mesh, size, tuple(clear))  # type: ignore[arg-type]
+    effect = bind_effect(scene, compiled, content)
+    image = draw_scene(scene, effect, content, float32=fmt == "npy")
     timings["render"] = time.perf_counter() - mark
-    for warning in effect.warnings:
-        if warning.severity is Severity.WARNING and warning not in compiled.warnings:
-            print(warning.render(snippet=False), file=sys.stderr)
-    if not args.keep_alpha:
-        image[..., 3] = 255
+    _print_warnings([w for w in effect.warnings if w not in compiled.warnings])
     mark = time.perf_counter()
-    write_png(args.output, image)
+    write_image(args.output, image, fmt)
     timings["write"] = time.perf_counter() - mark
     timings["total"] = time.perf_counter() - start
     print(args.output)
@@ -266,6 +276,84 @@ def run_render(args: argparse.Namespace) -> int:
         for stage, seconds in timings.items():
             print(f"  {stage:<11} {seconds * 1000:8.1f} ms")
     return 0
+
+
+def _print_warnings(diagnostics: Sequence[Any]) -> None:
+    for warning in diagnostics:
+        if warning.severity is Severity.WARNING:  # one line each, as fxc prints them
+            print(warning.render(snippet=False), file=sys.stderr)
+
+
+# The options a scene file replaces, by argparse destination; given with a scene, they are an
+# error rather than silently ignored or merged.
+_SCENE_OPTIONS = {
+    "model": "--model",
+    "texture": "--texture",
+    "set": "--set",
+    "params": "--params",
+    "technique": "--technique",
+    "size": "--size",
+    "clear": "--clear",
+    "keep_alpha": "--keep-alpha",
+    "format": "--format",
+    "defines": "-D",
+    "include_dirs": "-I",
+}
+
+
+def is_scene_file(path: Path) -> bool:
+    return path.suffix.lower() == ".toml"
+
+
+def _scene(args: argparse.Namespace) -> Scene:
+    from fxcompat.scene_file import load_scene
+
+    if not is_scene_file(args.effect):
+        return scene_from_options(args)
+    given = [flag for dest, flag in _SCENE_OPTIONS.items() if getattr(args, dest)]
+    if given:
+        raise FxError.at(
+            Code.OPTION,
+            f"{', '.join(given)} cannot be used with a scene file: {str(args.effect)!r} "
+            "gives the models, values and output itself",
+        )
+    return load_scene(args.effect)
+
+
+def scene_from_options(args: argparse.Namespace) -> Scene:
+    """The `Scene` that `render FX --model M [options]` describes: one model at the origin,
+    the default camera (none for the quad: it is in clip space)."""
+    from fxcompat.runtime import CORNFLOWER_BLUE
+    from fxcompat.scene_file import Camera, Model, Scene, TextureFile, load_parameter_file
+
+    if args.model is None:
+        raise FxError.at(Code.OPTION, "render needs --model (a model file, sphere, torus or quad)")
+    source = args.model if args.model in ("sphere", "torus", "quad") else Path(args.model)
+    values = [v for path in args.params for v in load_parameter_file(path)]
+    values += [parse_setting(item) for item in args.set]
+    textures = [TextureFile(name, Path(path)) for name, path in map(_pair, args.texture)]
+    r, g, b, a = parse_numbers(args.clear, "--clear", 4) if args.clear else CORNFLOWER_BLUE
+    return Scene(
+        effect=args.effect,
+        models=(Model(source),),
+        technique=args.technique,
+        defines=_defines(args.defines),
+        include_dirs=tuple(args.include_dirs),
+        size=parse_size(args.size or "512x512"),
+        format=args.format,
+        keep_alpha=args.keep_alpha,
+        camera=None if source == "quad" else Camera(),
+        values=tuple(values),
+        textures=tuple(textures),
+        clear=(r, g, b, a),
+    )
+
+
+def output_format(chosen: str | None, path: Path) -> str:
+    """The format asked for, else npy for a `.npy` output and png for anything else."""
+    if chosen is not None:
+        return chosen
+    return "npy" if path.suffix.lower() == ".npy" else "png"
 
 
 def _pair(item: str) -> tuple[str, str]:
@@ -297,77 +385,41 @@ def parse_numbers(text: str, what: str, count: int | None = None) -> list[float]
     return values
 
 
-def _model(spec: str) -> Any:
-    from fxcompat.content import load_model, torus, uv_sphere, y_up
+def parse_setting(item: str) -> Value:
+    """A `--set NAME=VALUE` as a scene `Value`: true/false, or comma-separated numbers given
+    flat (a matrix row after row, HLSL rows = XNA's memory order; shaped by the parameter)."""
+    from fxcompat.scene_file import Value
 
-    if spec == "sphere":
-        return y_up(uv_sphere())
-    if spec == "torus":
-        return y_up(torus())
-    return load_model(spec)
-
-
-def _texture(path: str) -> Any:
-    from fxcompat.content import load_texture
-
-    return load_texture(path)
+    name, text = _pair(item)
+    word = text.strip().lower()
+    if word in ("true", "false"):
+        return Value(name, np.array(1.0 if word == "true" else 0.0))
+    return Value(name, np.asarray(parse_numbers(text, f"--set {name}"), dtype=np.float64))
 
 
-def set_parameters(effect: Any, items: list[str], textures: dict[str, Any]) -> set[str]:
-    """Apply --set and --texture values; returns the names set explicitly."""
-    explicit = set()
-    for name, data in textures.items():
-        effect.parameters[name].set_value(data)
-        explicit.add(name)
-    for name, text in map(_pair, items):
-        parameter = effect.parameters[name]
-        values = np.asarray(parse_numbers(text, f"--set {name}"))
-        shape = np.asarray(parameter.value).shape if parameter.value is not None else ()
-        # Numbers are given flat, row after row for matrices (XNA memory order).
-        parameter.set_value(values.reshape(shape) if values.size == np.prod(shape) else values)
-        explicit.add(name)
-    return explicit
-
-
-# The camera `render` gives an effect whose parameters follow XNA's usual names or semantics,
-# unless --set gives them: a model at the origin seen from (0, 0, 3), 45 degree field of view.
-DEFAULT_EYE = (0.0, 0.0, 3.0)
-
-
-def set_default_camera(effect: Any, size: tuple[int, int], explicit: set[str]) -> None:
-    from fxcompat.runtime import xna
-
-    world = xna.identity()
-    view = xna.create_look_at(DEFAULT_EYE, (0, 0, 0), (0, 1, 0))
-    projection = xna.create_perspective_field_of_view(np.pi / 4, size[0] / size[1], 0.1, 100.0)
-    values = {
-        "WORLD": world,
-        "VIEW": view,
-        "PROJECTION": projection,
-        "WORLDVIEWPROJECTION": world @ view @ projection,
-        "WORLDVIEW": world @ view,
-        "VIEWPROJECTION": view @ projection,
-        "EYEPOSITION": np.asarray(DEFAULT_EYE),
-        "CAMERAPOSITION": np.asarray(DEFAULT_EYE),
-    }
-    for parameter in effect.parameters:
-        key = (parameter.semantic or parameter.name).upper()
-        if parameter.name in explicit or key not in values:
-            continue
-        value = values[key]
-        if np.asarray(parameter.value).shape == value.shape:
-            parameter.set_value(value)
+def write_image(path: Path, image: npt.NDArray[Any], fmt: str) -> None:
+    """Write an (h, w, 4) image atomically: uint8 as PNG, or any dtype as a .npy array."""
+    if fmt == "npy":
+        buffer = io.BytesIO()
+        np.save(buffer, image, allow_pickle=False)
+        _write(path, buffer.getvalue())
+    else:
+        write_png(path, image)
 
 
 def write_png(path: Path, image: npt.NDArray[np.uint8]) -> None:
     """Write an (h, w, 4) uint8 image as PNG, atomically."""
     from PIL import Image
 
-    if path.parent and not path.parent.exists():
-        path.parent.mkdir(parents=True, exist_ok=True)
     buffer = io.BytesIO()
     Image.fromarray(image, "RGBA").save(buffer, format="PNG")
-    write_bytes_atomically(path, buffer.getvalue())
+    _write(path, buffer.getvalue())
+
+
+def _write(path: Path, data: bytes) -> None:
+    if path.parent and not path.parent.exists():
+        path.parent.mkdir(parents=True, exist_ok=True)
+    write_bytes_atomically(path, data)
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -166,3 +166,147 @@ def test_unknown_parameter_in_set_names_it(tmp_path: Path) -> None:
     )
     assert result.returncode == 1
     assert "no parameter 'Ambient'" in result.stderr
+
+
+# ---- render options: the quad, npy output, --set, --params, scene files ------------------------
+
+VALUES_FX = """\
+bool Flag = false;
+float4x4 M;
+float4 Offset = float4(0, 0, 0, 0);
+struct VSOut { float4 Position : POSITION0; float2 UV : TEXCOORD0; };
+VSOut VS(float4 position : POSITION0, float2 uv : TEXCOORD0)
+{
+    VSOut output;
+    output.Position = position;
+    output.UV = uv;
+    return output;
+}
+float4 PS(VSOut input) : COLOR0
+{
+    if (Flag)
+        return mul(float4(0, 1, 0, 0), M);  // the second HLSL row of M
+    return float4(input.UV, 0, 1) + Offset;
+}
+technique Values
+{
+    pass P0 { VertexShader = compile vs_2_0 VS(); PixelShader = compile ps_2_0 PS(); }
+}
+"""
+
+SIDE = 32
+
+
+@pytest.fixture()
+def values_fx(tmp_path: Path) -> Path:
+    path = tmp_path / "values.fx"
+    path.write_text(VALUES_FX)
+    return path
+
+
+def render_npy(fx: Path, out: Path, *options: str | Path) -> np.ndarray:
+    result = run("render", fx, "--model", "quad", "--size", f"{SIDE}x{SIDE}", *options, "-o", out)
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.strip() == str(out)
+    return np.load(out)
+
+
+def test_quad_to_npy_covers_the_target_top_row_first_and_unclamped(
+    tmp_path: Path, values_fx: Path
+) -> None:
+    # A .npy output means the RGBA32F target: shader values above 1 survive, row 0 is the top,
+    # and UV (0, 0) is the top-left pixel of the full-screen quad.
+    image = render_npy(values_fx, tmp_path / "uv.npy", "--set", "Offset=0,0,2.5,0.5")
+    assert image.shape == (SIDE, SIDE, 4) and image.dtype == np.float32
+    centre = (np.arange(SIDE) + 0.5) / SIDE
+    np.testing.assert_allclose(image[..., 0], np.broadcast_to(centre, (SIDE, SIDE)), atol=1e-5)
+    np.testing.assert_allclose(
+        image[..., 1], np.broadcast_to(centre[:, None], (SIDE, SIDE)), atol=1e-5
+    )
+    np.testing.assert_array_equal(image[..., 2], 2.5)
+    np.testing.assert_array_equal(image[..., 3], 1.0)  # made opaque, as the PNG is
+    kept = render_npy(
+        values_fx,
+        tmp_path / "kept.bin",
+        "--format",
+        "npy",
+        "--keep-alpha",
+        "--set",
+        "Offset=0,0,0,0.5",
+    )
+    np.testing.assert_array_equal(kept[..., 3], 1.5)
+
+
+MATRIX = [[1, 2, 3, 4], [5, 6, 7, 8], [9, 10, 11, 12], [13, 14, 15, 16]]
+
+
+def test_set_takes_true_false_and_a_matrix_row_after_row(tmp_path: Path, values_fx: Path) -> None:
+    flat = ",".join(str(v) for row in MATRIX for v in row)
+    on = render_npy(
+        values_fx, tmp_path / "on.npy", "--keep-alpha", "--set", "Flag=true", "--set", f"M={flat}"
+    )
+    np.testing.assert_array_equal(on[0, 0], [5, 6, 7, 8])  # HLSL row 1 = XNA's M21..M24
+    off = render_npy(values_fx, tmp_path / "off.npy", "--set", "Flag=false", "--set", f"M={flat}")
+    np.testing.assert_array_equal(off[0, 0, 2:], [0, 1])
+
+
+def test_params_file_sets_many_values_and_set_wins_over_it(tmp_path: Path, values_fx: Path) -> None:
+    params = tmp_path / "params.json"
+    params.write_text(json.dumps({"Flag": True, "M": MATRIX, "Offset": [0, 0, 0.5, 0]}))
+    image = render_npy(values_fx, tmp_path / "a.npy", "--keep-alpha", "--params", params)
+    np.testing.assert_array_equal(image[SIDE - 1, SIDE - 1], [5, 6, 7, 8])
+    image = render_npy(values_fx, tmp_path / "b.npy", "--params", params, "--set", "Flag=false")
+    np.testing.assert_array_equal(image[0, 0, 2], 0.5)
+
+
+@pytest.mark.parametrize(
+    "text, where, message",
+    [
+        ('{"Flag": true,\n "M": [1, 2}', "(2,12)", "the parameter file is not valid JSON"),
+        ('{"Flag": true,\n "M": "rows"}', "(2,2)", "'M' must be a number, true/false"),
+        ('{"Flag": true,\n  "Ofset": 1}', "(2,3)", "the effect has no parameter 'Ofset'"),
+        ('{"Flag": true,\n "M": [1, 2]}', "(2,2)", "'M' is a float4x4: it takes 16 numbers"),
+    ],
+)
+def test_a_bad_params_file_is_located_and_nothing_is_written(
+    tmp_path: Path, values_fx: Path, text: str, where: str, message: str
+) -> None:
+    params = tmp_path / "params.json"
+    params.write_text(text)
+    out = tmp_path / "out.npy"
+    result = run("render", values_fx, "--model", "quad", "--params", params, "-o", out)
+    assert result.returncode == 1
+    first = result.stderr.splitlines()[0]
+    assert first.startswith(f"{params}{where}: error ") and message in first, first
+    assert not out.exists()
+
+
+def test_render_a_scene_file(tmp_path: Path, values_fx: Path) -> None:
+    (tmp_path / "lab.toml").write_text(
+        'effect = "values.fx"\n[output]\nsize = [8, 4]\n[[model]]\npath = "quad"\n'
+        "[parameters]\nOffset = [0, 0, 1, 0]\n"
+    )
+    result = run("render", "lab.toml", "-o", "out/lab.png", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    image = np.asarray(Image.open(tmp_path / "out" / "lab.png"))
+    assert image.shape == (4, 8, 4)
+    assert tuple(image[0, 0]) == (16, 32, 255, 255)  # UV (1/16, 1/8) of the first pixel, blue 1
+
+
+def test_a_scene_mistake_exits_1_with_the_located_message(tmp_path: Path, values_fx: Path) -> None:
+    scene = tmp_path / "lab.toml"
+    scene.write_text('effect = "values.fx"\n[[model]]\npath = "quad"\nsize = [8, 8]\n')
+    out = tmp_path / "out.png"
+    result = run("render", scene, "-o", out)
+    assert result.returncode == 1
+    lines = result.stderr.splitlines()
+    assert lines[0].startswith(f"{scene}(4,1): error E0300: unknown key 'size' in [[model]] #1")
+    assert lines[1:] == ["    size = [8, 8]", "    ^~~~"]
+    assert "Traceback" not in result.stderr
+    assert not out.exists()
+
+
+def test_render_an_effect_needs_a_model(tmp_path: Path, values_fx: Path) -> None:
+    result = run("render", values_fx, "-o", tmp_path / "out.png")
+    assert result.returncode == 1
+    assert "render needs --model" in result.stderr

@@ -461,3 +461,24 @@ def test_scissor_test_clips_to_the_scissor_rectangle(ctx: Any, target: Any) -> N
     other.scissor_rectangle = (0, 0, 1, 1)
     draw(other, FULL, RED)
     assert np.array_equal(t.read(), region(EVERYWHERE, RED, (0, 0, 0, 0)))
+
+
+def test_passes_applied_one_after_another_each_get_their_own_states(ctx: Any, target: Any) -> None:
+    # Without restoring in between (XNA style), applying pass B after pass A must undo A's
+    # blending; drawing again with A must redo it.
+    t = target(clear=DST)
+    blended = state_effect(ctx, "AlphaBlendEnable = true; SrcBlend = One; DestBlend = One;")
+    plain = state_effect(ctx, "")
+    for effect in (blended, plain, blended):
+        effect.parameters["Color"].set_value(SRC)
+    a, b = blended.current_technique.passes[0], plain.current_technique.passes[0]
+    a.apply()
+    a.draw(LEFT)
+    b.apply()
+    b.draw(FULL)
+    a.apply()
+    a.draw(TOP)
+    restore_default_states(ctx)
+    added = to8(np.clip(to8(SRC) / 255 * 2, 0, 1))
+    expected = np.where(TOP_MASK[..., None], added, to8(SRC))
+    np.testing.assert_allclose(t.read(), expected, atol=BLEND_TOLERANCE)

@@ -210,3 +210,11 @@ def test_a_texture_of_the_wrong_dimension_names_the_parameter(ctx: Any, tmp_path
     with pytest.raises(fxcompat.FxError, match="'Sky' is read as a cube texture") as raised:
         effect.current_technique.passes[0].apply()
     assert raised.value.diagnostics[0].code is Code.PARAMETER
+
+
+def test_set_value_copies_the_array(ctx: Any, tmp_path: Path) -> None:
+    effect = textured_effect(ctx, tmp_path)
+    world = np.eye(4)
+    effect.parameters["WorldViewProjection"].set_value(world)
+    world[0, 0] = 5.0  # the caller's array changes afterwards; the parameter must not
+    assert effect.parameters["WorldViewProjection"].value[0, 0] == 1.0

@@ -1,4 +1,5 @@
-"""Analytic test meshes (UV sphere, torus) in XNA conventions, and an OBJ writer.
+"""Analytic test meshes (UV sphere, torus, a clip-space quad) in XNA conventions, and an OBJ
+writer.
 
 The meshes have exact unit normals and UVs from their parametrization, so tangent generation
 can be checked against analytic frames, and they are what `models/make_models.py` ships. Both
@@ -17,6 +18,9 @@ without a jump in UV.
   theta = 2 pi u around the major circle and phi = 2 pi v around the tube; T = dP/du,
   B = dP/dv and N = T x B (outward) are orthonormal, so w = +1 everywhere (a texture therefore
   reads mirrored from outside).
+- Quad: the square (+-1, +-1) at z = 0, facing +z, UV (0, 0) at its top-left corner (-1, 1).
+  Drawn with identity matrices it covers the render target exactly, since those corners are
+  clip space's.
 """
 
 from __future__ import annotations
@@ -99,6 +103,31 @@ def torus(major: float = 1.0, minor: float = 0.35, segments: int = 64, rings: in
         normals=normals.astype(np.float32),
         uvs=np.stack([u, v], axis=1).astype(np.float32),
         name="torus",
+    )
+
+
+def clip_quad() -> MeshData:
+    """The full-screen quad: corners (+-1, +-1, 0) in clip space, two clockwise-front triangles.
+
+    With World, View and Projection left at identity, clip (-1, 1) is the top-left of the
+    target, so UV (0, 0) lands on the first pixel of the first row and (1, 1) on the last. In
+    a scene with a camera it is a 2 x 2 square in the xy plane, facing +z like the front of
+    the other meshes (the normal is (p2 - p0) x (p1 - p0) of each triangle).
+
+    Returns:
+        MeshData with 4 vertices (top-left, top-right, bottom-right, bottom-left), 2 faces,
+        +z normals and D3D UVs.
+
+    >>> clip_quad().uvs.tolist()
+    [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]
+    """
+    corners = np.array([[-1.0, 1.0], [1.0, 1.0], [1.0, -1.0], [-1.0, -1.0]])
+    return MeshData(
+        positions=np.column_stack([corners, np.zeros(4)]),
+        faces=np.array([[0, 1, 2], [0, 2, 3]], dtype=np.int32),
+        normals=np.tile([0.0, 0.0, 1.0], (4, 1)),
+        uvs=np.column_stack([corners[:, 0] + 1.0, 1.0 - corners[:, 1]]) / 2.0,
+        name="quad",
     )
 
 

@@ -39,6 +39,7 @@ class EffectParameter:
         self.declaration = declaration
         self._value: Any = None
         self.version = 0  # bumped on every set, so cached GL textures know when to re-upload
+        self._bytes: tuple[int, bytes] | None = None  # (version, uniform bytes)
 
     name = property(lambda self: self.declaration.name)
     semantic = property(lambda self: self.declaration.semantic)
@@ -76,7 +77,8 @@ class EffectParameter:
     def _checked_array(self, value: Any) -> npt.NDArray[np.float64]:
         shape = value_shape(self.type)
         try:
-            array = np.asarray(value, dtype=np.float64)
+            # A copy, as XNA's SetValue copies: editing the caller's array later changes nothing.
+            array = np.array(value, dtype=np.float64)
         except (TypeError, ValueError):
             raise FxError.at(
                 Code.PARAMETER, f"{self.name!r} expects a {self.type} value, not {value!r}"
@@ -89,6 +91,12 @@ class EffectParameter:
                 f"{self.name!r} is a {self.type}: expected shape {shape}, got {array.shape}",
             )
         return array
+
+    def uniform_bytes(self) -> bytes:
+        """The value as the GLSL uniform reads it, packed once per value set."""
+        if self._bytes is None or self._bytes[0] != self.version:
+            self._bytes = (self.version, _uniform_bytes(self))
+        return self._bytes[1]
 
     def __repr__(self) -> str:
         return f"EffectParameter({self.name!r}, {self.type})"
@@ -133,6 +141,8 @@ class EffectPass:
         self.name = model.name
         self.annotations = model.annotations
         self._program: Any = None
+        self._uniforms: list[tuple[Any, EffectParameter]] = []
+        self._half_pixel: Any = None
         # id(mesh) -> (mesh, vertex array); the mesh is held so its id cannot be reused by
         # another mesh while the entry exists.
         self._vaos: dict[int, tuple[MeshData, Any]] = {}
@@ -149,27 +159,39 @@ class EffectPass:
     def _compile(self) -> Any:
         ctx = self.effect.ctx
         try:
-            return ctx.program(vertex_shader=self.glsl.vertex, fragment_shader=self.glsl.fragment)
+            program = ctx.program(
+                vertex_shader=self.glsl.vertex, fragment_shader=self.glsl.fragment
+            )
         except Exception as exc:  # moderngl reports driver compile/link errors as Exception
             raise self.effect.driver_error(str(exc), self.model.span) from None
+        # What apply() feeds, resolved once: the driver may have optimized members away, and
+        # moderngl's `name in program` walks every member.
+        members = set(program)
+        self._uniforms = [
+            (program[u.glsl_name], self.effect.parameters[u.name])
+            for u in self.glsl.interface.uniforms
+            if u.glsl_name in members
+        ]
+        for binding in self.glsl.interface.samplers:
+            if binding.glsl_name in members:
+                program[binding.glsl_name].value = binding.unit  # units never change
+        half_pixel = self.glsl.interface.half_pixel_offset and HALF_PIXEL_UNIFORM in members
+        self._half_pixel = program[HALF_PIXEL_UNIFORM] if half_pixel else None
+        return program
 
     def apply(self) -> None:
         """Upload parameters, bind textures and samplers, set the pass's render states."""
-        program = self.program
-        for uniform in self.glsl.interface.uniforms:
-            if uniform.glsl_name in program:
-                program[uniform.glsl_name].write(
-                    _uniform_bytes(self.effect.parameters[uniform.name])
-                )
+        if self._program is None:
+            self._program = self._compile()  # also resolves what is fed below
+        for uniform, parameter in self._uniforms:
+            uniform.write(parameter.uniform_bytes())
         for binding in self.glsl.interface.samplers:
-            if binding.glsl_name in program:
-                program[binding.glsl_name].value = binding.unit
             texture = self.effect.gl_texture(binding.texture, binding.dimension)
             texture.use(location=binding.unit)
             self._sampler(binding).use(location=binding.unit)
-        if self.glsl.interface.half_pixel_offset and HALF_PIXEL_UNIFORM in program:
+        if self._half_pixel is not None:
             _, _, width, height = self.effect.ctx.viewport
-            program[HALF_PIXEL_UNIFORM].value = (1.0 / width, 1.0 / height)
+            self._half_pixel.value = (1.0 / width, 1.0 / height)
         st.apply_pass_states(self.effect.ctx, self.states, self.effect.scissor_rectangle)
 
     def _sampler(self, binding: Any) -> Any:
@@ -277,7 +299,8 @@ class Effect:
         "2D", "3D", "CUBE"); unset textures sample opaque black."""
         parameter = self.parameters[name] if name and name in self.parameters else None
         data = parameter.value if parameter else None
-        if isinstance(data, GpuTexture):
+        # set_value admitted only TextureData or a GpuTexture (the Protocol check is slow)
+        if data is not None and not isinstance(data, TextureData):
             check_dimension(data, dimension, name or "")
             if getattr(data, "framebuffer", None) is self.ctx.fbo:
                 raise FxError.at(

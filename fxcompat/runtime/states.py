@@ -266,6 +266,11 @@ GL_FRONT_AND_BACK, GL_POINT, GL_LINE, GL_FILL = 0x0408, 0x1B00, 0x1B01, 0x1B02
 _POLYGON_MODES = {"point": GL_POINT, "wireframe": GL_LINE, "solid": GL_FILL}
 
 
+# id(context) -> the pass states last applied there and the scissor rectangle (the states are
+# held, so identity compares cannot be fooled by a reused id).
+_APPLIED: dict[int, tuple[PassStates, tuple[int, int, int, int] | None]] = {}
+
+
 def apply_pass_states(
     ctx: Any, states: PassStates, scissor: tuple[int, int, int, int] | None = None
 ) -> None:
@@ -275,6 +280,12 @@ def apply_pass_states(
 
     from fxcompat.runtime.gl import gl
 
+    # Drawing many times with one pass sets its state once, until something else is applied
+    # or the defaults are restored (as XNA's device skips redundant state changes).
+    last = _APPLIED.get(id(ctx))
+    if last is not None and last[0] is states and last[1] == scissor:
+        return
+    _APPLIED[id(ctx)] = (states, scissor)
     runtime_gl = gl()
     flags = 0
     if states.cull is not None:
@@ -315,6 +326,7 @@ def restore_default_states(ctx: Any) -> None:
     """Back to XNA's device defaults after a pass."""
     import moderngl
 
+    _APPLIED.pop(id(ctx), None)
     from fxcompat.runtime.gl import gl
 
     runtime_gl = gl()

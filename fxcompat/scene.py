@@ -1,0 +1,213 @@
+"""Drawing scenes: what `fxcompat render` draws, from a scene file or built from its options.
+
+`render_scene` compiles the scene's effect, loads the content and draws every model with every
+pass of the technique, setting the XNA transform parameters (World, WorldViewProjection, ...,
+by semantic or name) per model unless the scene gives them; the CLI runs the same steps one by
+one to time them. The `Scene` record and reading it from TOML are `fxcompat.scene_file`'s.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Mapping
+from contextlib import contextmanager
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+from fxcompat.compiler import CompiledEffect, compile_effect
+from fxcompat.content import MeshData, TextureData, load_model, load_texture, torus, uv_sphere
+from fxcompat.content.primitives import clip_quad, y_up
+from fxcompat.diagnostics import Code, FxError
+from fxcompat.runtime import Effect, RenderTarget, xna
+from fxcompat.runtime.states import restore_default_states
+from fxcompat.scene_file import Camera, Matrix, Scene, fit_value, load_scene
+from fxcompat.source import Span
+from fxcompat.types import Texture
+
+__all__ = ["Content", "bind_effect", "draw_scene", "load_content", "load_scene", "render_scene"]
+
+# ---- drawing ----------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True, slots=True)
+class Content:
+    # The meshes, one per scene model (a file named twice is loaded once), and the loaded
+    # textures by parameter name.
+    meshes: tuple[MeshData, ...]
+    textures: Mapping[str, TextureData]
+
+
+@contextmanager
+def located(span: Span | None) -> Iterator[None]:
+    """Give `span` to the diagnostics of an FxError raised inside that have no location."""
+    try:
+        yield
+    except FxError as exc:
+        if span is None or all(d.span is not None for d in exc.diagnostics):
+            raise
+        raise FxError(replace(d, span=d.span or span) for d in exc.diagnostics) from exc
+
+
+def compile_scene(scene: Scene, half_pixel_offset: bool = False) -> CompiledEffect:
+    """`compile_effect` of the scene's effect with its defines and include directories."""
+    with located(scene.spans.get("effect")):
+        return compile_effect(
+            scene.effect,
+            defines=dict(scene.defines),
+            include_dirs=scene.include_dirs,
+            half_pixel_offset=half_pixel_offset,
+        )
+
+
+def load_content(scene: Scene) -> Content:
+    """Load every model and texture the scene names (FxError located at the naming key)."""
+    cache: dict[str | Path, MeshData] = {}
+    for model in scene.models:
+        if model.source not in cache:
+            with located(model.span):
+                cache[model.source] = _mesh(model.source)
+    meshes = tuple(cache[m.source] for m in scene.models)
+    textures = {}
+    for texture in scene.textures:
+        with located(texture.span):
+            textures[texture.name] = load_texture(texture.path)
+    return Content(meshes, textures)
+
+
+def _mesh(source: str | Path) -> MeshData:
+    if source == "sphere":
+        return y_up(uv_sphere())
+    if source == "torus":
+        return y_up(torus())
+    if source == "quad":
+        return clip_quad()
+    return load_model(source)
+
+
+def bind_effect(
+    scene: Scene, compiled: CompiledEffect, content: Content, ctx: Any = None
+) -> Effect:
+    """An `Effect` with the scene's technique, textures and values set, in that order (so a
+    later value for the same name wins); errors are located where the scene gives them."""
+    effect = Effect(compiled, ctx)
+    if scene.technique is not None:
+        with located(scene.spans.get("technique")):
+            effect.current_technique = effect.techniques[scene.technique]
+    for texture in scene.textures:
+        with located(texture.span):
+            parameter = effect.parameters[texture.name]
+            if not isinstance(parameter.type, Texture):
+                raise FxError.at(
+                    Code.PARAMETER,
+                    f"{texture.name!r} is a {parameter.type}, not a texture: give it numbers "
+                    "(--set, or [parameters] in a scene)",
+                )
+            parameter.set_value(content.textures[texture.name])
+    for value in scene.values:
+        with located(value.span):
+            parameter = effect.parameters[value.name]
+            parameter.set_value(fit_value(parameter, value.numbers))
+    return effect
+
+
+def draw_scene(
+    scene: Scene, effect: Effect, content: Content, *, float32: bool = False
+) -> npt.NDArray[Any]:
+    """Draw each model with every pass of the current technique, the transform parameters set
+    per model; returns (h, w, 4) RGBA, row 0 the top row: uint8, or with `float32=True` the
+    unclamped float32 of an RGBA32F target. Alpha is made opaque unless `scene.keep_alpha`."""
+    explicit = {v.name for v in scene.values} | {t.name for t in scene.textures}
+    ctx = effect.ctx
+    target = RenderTarget(ctx, scene.size, float32=float32)
+    try:
+        target.clear(scene.clear)
+        ctx.viewport = (0, 0, *scene.size)
+        for model, mesh in zip(scene.models, content.meshes, strict=True):
+            values = transform_values(model.world, scene.camera, scene.size)
+            set_transforms(effect, values, explicit)
+            for effect_pass in effect.current_technique.passes:
+                effect_pass.apply()
+                with located(model.span):
+                    effect_pass.draw(mesh)
+                restore_default_states(ctx)
+        image = target.read()
+    finally:
+        target.release()
+    if not scene.keep_alpha:
+        image[..., 3] = 1.0 if float32 else 255
+    return image
+
+
+def render_scene(scene: Scene, *, ctx: Any = None, float32: bool | None = None) -> npt.NDArray[Any]:
+    """Compile, load, bind and draw `scene`; float32 defaults to the scene's format being npy."""
+    compiled = compile_scene(scene)
+    content = load_content(scene)
+    effect = bind_effect(scene, compiled, content, ctx)
+    wide = scene.format == "npy" if float32 is None else float32
+    return draw_scene(scene, effect, content, float32=wide)
+
+
+def transform_values(
+    world: Matrix, camera: Camera | None, size: tuple[int, int]
+) -> dict[str, npt.NDArray[np.float64]]:
+    """The values of the transform parameters for one model, by upper-case semantic or name:
+    WORLD, VIEW, PROJECTION, their products, inverses and inverse transposes, and the eye
+    (EYEPOSITION, CAMERAPOSITION) when there is a camera. Without one, View and Projection
+    are identity, so World maps straight to clip space."""
+    view = projection = xna.identity()
+    if camera is not None:
+        view, projection = camera.view(), camera.projection(size)
+    world_view = world @ view
+    values = {
+        "WORLD": world,
+        "VIEW": view,
+        "PROJECTION": projection,
+        "WORLDVIEW": world_view,
+        "VIEWPROJECTION": view @ projection,
+        "WORLDVIEWPROJECTION": world_view @ projection,
+        "WORLDINVERSE": _inverse(world),
+        "WORLDINVERSETRANSPOSE": _inverse(world).T,
+        "VIEWINVERSE": _inverse(view),
+        "WORLDVIEWINVERSETRANSPOSE": _inverse(world_view).T,
+    }
+    if camera is not None:
+        values["EYEPOSITION"] = values["CAMERAPOSITION"] = np.asarray(camera.position)
+    return values
+
+
+def _inverse(m: Matrix) -> Matrix:
+    try:
+        inverse = np.linalg.inv(m)
+    except np.linalg.LinAlgError:  # a flattening world (scale 0): the pseudo-inverse
+        inverse = np.linalg.pinv(m)
+    return np.asarray(inverse, dtype=np.float64)
+
+
+def set_transforms(
+    effect: Effect, values: Mapping[str, npt.NDArray[np.float64]], explicit: set[str]
+) -> None:
+    """Set each parameter whose semantic (else name) is a key of `values` and whose name is not
+    in `explicit`. A float3x3 or float4x3 takes the matrix's upper-left part, a float4 eye
+    gets w = 1; a parameter of another shape is left alone."""
+    for parameter in effect.parameters:
+        key = (parameter.semantic or parameter.name).upper()
+        if parameter.name in explicit or key not in values:
+            continue
+        fitted = _fit_transform(values[key], np.shape(parameter.value))
+        if fitted is not None:
+            parameter.set_value(fitted)
+
+
+def _fit_transform(
+    value: npt.NDArray[np.float64], shape: tuple[int, ...]
+) -> npt.NDArray[np.float64] | None:
+    if value.shape == shape:
+        return value
+    if value.ndim == 2 and len(shape) == 2 and shape[0] <= 4 and shape[1] <= 4:
+        return value[: shape[0], : shape[1]]
+    if value.shape == (3,) and shape == (4,):
+        return np.append(value, 1.0)
+    return None

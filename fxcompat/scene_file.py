@@ -1,0 +1,691 @@
+"""Scene files: the `Scene` record and reading it from TOML (and parameter values from JSON).
+
+A `Scene` is an effect (technique, defines, include directories), the output (size, format,
+clear colour, alpha), a camera (or none: the models are then in clip space), models with world
+transforms, parameter values and texture files. `load_scene` reads one from TOML and checks
+every key and value, so each mistake is an `FxError` located in the scene file (the line and
+column of the key, or where `tomllib` stopped), never a silent default; `load_parameter_file`
+reads `--params` JSON the same way. Drawing a scene is `fxcompat.scene`'s. The format itself is
+described in docs/scenes.md.
+"""
+
+from __future__ import annotations
+
+import difflib
+import json
+import re
+import tomllib
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from os import PathLike
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+from fxcompat.diagnostics import Code, FxError
+from fxcompat.effect import value_shape
+from fxcompat.runtime import CORNFLOWER_BLUE, EffectParameter, xna
+from fxcompat.source import SourceFile, Span
+from fxcompat.types import Sampler, Texture, kind_of
+
+Matrix = npt.NDArray[np.float64]
+Vec3 = tuple[float, float, float]
+RGBA = tuple[float, float, float, float]
+Key = tuple[str | int, ...]  # a key's path in the scene: ("model", 1, "scale")
+
+BUILTIN_MODELS = ("sphere", "torus", "quad")
+FORMATS = ("png", "npy")
+MAX_SIDE = 16384
+DEFAULT_EYE: Vec3 = (0.0, 0.0, 3.0)
+
+# ---- the scene --------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True, slots=True)
+class Camera:
+    # XNA's CreateLookAt(position, target, up) and CreatePerspectiveFieldOfView(fov_degrees in
+    # radians, the target's width / height, near, far). The defaults are `render`'s camera: a
+    # model at the origin seen from (0, 0, 3), y up, 45 degrees.
+    position: Vec3 = DEFAULT_EYE
+    target: Vec3 = (0.0, 0.0, 0.0)
+    up: Vec3 = (0.0, 1.0, 0.0)
+    fov_degrees: float = 45.0
+    near: float = 0.1
+    far: float = 100.0
+
+    def view(self) -> Matrix:
+        return xna.create_look_at(self.position, self.target, self.up)
+
+    def projection(self, size: tuple[int, int]) -> Matrix:
+        fov = np.radians(self.fov_degrees)
+        return xna.create_perspective_field_of_view(fov, size[0] / size[1], self.near, self.far)
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class Model:
+    # source: "sphere", "torus", "quad" or a model file; world: its World matrix (4x4, XNA
+    # memory order); span: where the scene names it, for messages (None for --model).
+    source: str | Path
+    world: Matrix = field(default_factory=xna.identity)
+    span: Span | None = None
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class Value:
+    # A parameter value as given: float64 numbers shaped as written (() one number or bool, (n,)
+    # a list, (rows, cols) a list of rows); span: where it was given (None for --set).
+    name: str
+    numbers: npt.NDArray[np.float64]
+    span: Span | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class TextureFile:
+    # Texture parameter `name` is loaded from image `path`; span as for Value.
+    name: str
+    path: Path
+    span: Span | None = None
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class Scene:
+    # Everything one render needs. format None: chosen from the output file's suffix; camera
+    # None: World, View and Projection start at identity, so positions are clip space (what
+    # the quad model wants); spans: where the top-level keys are ("effect", "technique").
+    effect: Path
+    models: tuple[Model, ...]
+    technique: str | None = None
+    defines: Mapping[str, str] = field(default_factory=dict)
+    include_dirs: tuple[Path, ...] = ()
+    size: tuple[int, int] = (512, 512)
+    format: str | None = None
+    clear: RGBA = CORNFLOWER_BLUE
+    keep_alpha: bool = False
+    camera: Camera | None = field(default_factory=Camera)
+    values: tuple[Value, ...] = ()
+    textures: tuple[TextureFile, ...] = ()
+    spans: Mapping[str, Span] = field(default_factory=dict)
+
+
+def compose_world(
+    scale: Sequence[float], rotation_degrees: Sequence[float], translation: Sequence[float]
+) -> Matrix:
+    """XNA's `CreateScale(s) * CreateRotationX(a) * CreateRotationY(b) * CreateRotationZ(c) *
+    CreateTranslation(t)`: scaled, then turned about x, y and z (in that order), then moved.
+
+    >>> compose_world((2, 2, 2), (0, 0, 0), (1, 0, 0))[3].tolist()
+    [1.0, 0.0, 0.0, 1.0]
+    """
+    a, b, c = np.radians(rotation_degrees)
+    m = np.diag([*map(float, scale), 1.0])
+    m = m @ xna.create_rotation_x(a) @ xna.create_rotation_y(b) @ _rotation_z(c)
+    m[3, :3] += translation
+    return m
+
+
+def _rotation_z(radians: float) -> Matrix:
+    """`Matrix.CreateRotationZ`."""
+    c, s = np.cos(radians), np.sin(radians)
+    m = np.eye(4)
+    m[0, 0], m[0, 1], m[1, 0], m[1, 1] = c, s, -s, c
+    return m
+
+
+# ---- reading a scene file ---------------------------------------------------------------------
+
+# The keys each table allows, in the order messages list them.
+_TOP_KEYS = tuple(
+    "effect technique defines include_dirs output camera model parameters textures".split()
+)
+_OUTPUT_KEYS = ("size", "format", "clear", "keep_alpha")
+_CAMERA_KEYS = ("position", "target", "up", "fov_degrees", "near", "far")
+_MODEL_KEYS = ("path", "translation", "rotation_degrees", "scale", "world")
+_TOML_AT = re.compile(r"\s*\(at line (\d+), column (\d+)\)\s*$")
+_VALUE_HELP = "a number, true/false, a list of numbers, or a list of rows for a matrix"
+
+
+def load_scene(path: str | PathLike[str]) -> Scene:
+    """Read and check the TOML scene file at `path` (see docs/scenes.md).
+
+    Paths in the file are relative to the file's directory; files and directories it names
+    must exist. Which parameters exist is only known to the effect, so a value for an unknown
+    parameter is reported by `bind_effect`, at the value's line.
+
+    Raises:
+        FxError: for unreadable or invalid TOML, an unknown key, a value of the wrong type or
+            range, or a missing file, located in the scene file where it can be.
+    """
+    file = Path(path)
+    source = _read_source(file, "scene")
+    try:
+        data = tomllib.loads(source.text)
+    except tomllib.TOMLDecodeError as exc:
+        raise _toml_error(source, str(exc)) from None
+    return _SceneReader(source, file.parent).scene(data)
+
+
+def _read_source(file: Path, what: str) -> SourceFile:
+    try:
+        return SourceFile(str(file), file.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        reason = "no such file"
+    except UnicodeDecodeError:
+        reason = "it is not UTF-8 text"
+    except OSError as exc:
+        reason = exc.strerror or type(exc).__name__
+    raise FxError.at(Code.OPTION, f"cannot read {what} {str(file)!r}: {reason}")
+
+
+def _toml_error(source: SourceFile, message: str) -> FxError:
+    """tomllib's "Reason (at line L, column C)" as a located error."""
+    lines = source.text.splitlines() or [""]
+    line, col = len(lines), len(lines[-1]) + 1  # "(at end of document)"
+    match = _TOML_AT.search(message)
+    if match:
+        line, col = int(match.group(1)), int(match.group(2))
+    reason = _TOML_AT.sub("", message).replace("(at end of document)", "").strip()
+    reason = f"{reason[:1].lower()}{reason[1:]}" if reason else "it cannot be read"
+    return FxError.at(
+        Code.OPTION, f"the scene is not valid TOML: {reason}", Span.point(source, line, col)
+    )
+
+
+class _SceneReader:
+    """Turns a decoded scene table into a `Scene`, checking each key and value on the way."""
+
+    def __init__(self, source: SourceFile, base: Path):
+        self.source = source
+        self.base = base
+        self.locator = _KeyLocator(source.text)
+
+    def span(self, path: Key) -> Span:
+        line, col, width = self.locator.find(path)
+        return Span(self.source.name, line, col, line, col + width, self.source)
+
+    def error(self, path: Key, message: str, code: Code = Code.OPTION) -> FxError:
+        return FxError.at(code, message, self.span(path))
+
+    def scene(self, data: dict[str, Any]) -> Scene:
+        self.table(data, (), _TOP_KEYS)
+        if "effect" not in data:
+            raise self.error((), "the scene has no 'effect': add one, e.g. effect = \"lab.fx\"")
+        models = self.models(data.get("model"))
+        all_quads = all(m.source == "quad" for m in models)
+        no_camera = None if all_quads else Camera()
+        return Scene(
+            effect=self.file(data["effect"], ("effect",), Code.INCLUDE_NOT_FOUND),
+            models=models,
+            technique=self.string(data["technique"], ("technique",))
+            if "technique" in data
+            else None,
+            defines=self.defines(data.get("defines", {})),
+            include_dirs=self.include_dirs(data.get("include_dirs", [])),
+            camera=self.camera(data["camera"]) if "camera" in data else no_camera,
+            values=self.values(data.get("parameters", {})),
+            textures=self.textures(data.get("textures", {})),
+            spans={key: self.span((key,)) for key in ("effect", "technique") if key in data},
+            **self.output(data.get("output", {})),
+        )
+
+    # -- tables
+
+    def table(self, value: Any, path: Key, allowed: Sequence[str]) -> dict[str, Any]:
+        """`value` as a table whose keys are all `allowed`."""
+        if not isinstance(value, dict):
+            keys = ", ".join(allowed)
+            raise self.error(
+                path, f"{_label(path)} must be a table (of {keys}), not {_show(value)}"
+            )
+        for key in value:
+            if key not in allowed:
+                raise self.error((*path, key), _unknown_key(key, path, allowed))
+        return value
+
+    def mapping(self, value: Any, path: Key) -> dict[str, Any]:
+        """`value` as a table of any names (parameters, textures, defines)."""
+        if not isinstance(value, dict):
+            raise self.error(path, f"{_label(path)} must be a table of Name = value entries")
+        return value
+
+    def output(self, value: Any) -> dict[str, Any]:
+        """The [output] keys given, as Scene fields."""
+        read: dict[str, Any] = {
+            "size": self.size,
+            "format": lambda v, path: self.choice(v, path, FORMATS),
+            "clear": lambda v, path: self.numbers(v, path, 4),
+            "keep_alpha": self.flag,
+        }
+        table = self.table(value, ("output",), _OUTPUT_KEYS)
+        return {key: read[key](v, ("output", key)) for key, v in table.items()}
+
+    def camera(self, value: Any) -> Camera:
+        table = self.table(value, ("camera",), _CAMERA_KEYS)
+        d = Camera()
+
+        def vector(key: str, default: Vec3) -> Vec3:
+            if key not in table:
+                return default
+            x, y, z = self.numbers(table[key], ("camera", key), 3)
+            return (x, y, z)
+
+        def scalar(key: str, default: float) -> float:
+            return self.number(table[key], ("camera", key)) if key in table else default
+
+        camera = Camera(
+            vector("position", d.position),
+            vector("target", d.target),
+            vector("up", d.up),
+            scalar("fov_degrees", d.fov_degrees),
+            scalar("near", d.near),
+            scalar("far", d.far),
+        )
+        self.check_camera(camera)
+        return camera
+
+    def check_camera(self, camera: Camera) -> None:
+        if not 0 < camera.fov_degrees < 180:
+            raise self.error(("camera", "fov_degrees"), "[camera] fov_degrees must be in (0, 180)")
+        if not camera.near > 0:
+            raise self.error(("camera", "near"), "[camera] near must be greater than 0")
+        if not camera.far > camera.near:
+            raise self.error(("camera", "far"), "[camera] far must be greater than near")
+        direction = np.subtract(camera.position, camera.target)
+        if not np.linalg.norm(direction) > 0:
+            raise self.error(("camera", "target"), "[camera] target must differ from position")
+        if not np.linalg.norm(np.cross(camera.up, direction)) > 1e-9 * np.linalg.norm(direction):
+            raise self.error(
+                ("camera", "up"), "[camera] up must not be zero or point along the view direction"
+            )
+
+    def models(self, value: Any) -> tuple[Model, ...]:
+        if value is None:
+            raise self.error((), 'the scene has no model: add a [[model]] with path = "sphere"')
+        if not isinstance(value, list) or not value:
+            raise self.error(
+                ("model",), "'model' must be an array of tables, one [[model]] per model"
+            )
+        return tuple(self.model(entry, ("model", i)) for i, entry in enumerate(value))
+
+    def model(self, value: Any, path: Key) -> Model:
+        table = self.table(value, path, _MODEL_KEYS)
+        if "path" not in table:
+            raise self.error(
+                path, f"{_label(path)} has no 'path' (a model file, or sphere, torus, quad)"
+            )
+        where = (*path, "path")
+        name = self.string(table["path"], where)
+        source = name if name in BUILTIN_MODELS else self.file(name, where, Code.CONTENT)
+        return Model(source, self.world(table, path), self.span(where))
+
+    def world(self, table: dict[str, Any], path: Key) -> Matrix:
+        parts = [key for key in ("translation", "rotation_degrees", "scale") if key in table]
+        if "world" in table:
+            if parts:
+                raise self.error(
+                    (*path, parts[0]),
+                    f"{_label(path)} has both 'world' and {parts[0]!r}: give a world matrix, "
+                    "or translation / rotation_degrees / scale, not both",
+                )
+            return self.rows(table["world"], (*path, "world"))
+        scale = table.get("scale", 1.0)
+        if isinstance(scale, list):
+            scale3 = self.numbers(scale, (*path, "scale"), 3)
+        else:
+            scale3 = (self.number(scale, (*path, "scale")),) * 3
+        turn = self.numbers(
+            table.get("rotation_degrees", [0, 0, 0]), (*path, "rotation_degrees"), 3
+        )
+        move = self.numbers(table.get("translation", [0, 0, 0]), (*path, "translation"), 3)
+        return compose_world(scale3, turn, move)
+
+    def values(self, value: Any) -> tuple[Value, ...]:
+        values = []
+        for name, raw in self.mapping(value, ("parameters",)).items():
+            numbers = numeric_value(raw)
+            if numbers is None:
+                hint = "; a texture's image goes in [textures]" if isinstance(raw, str) else ""
+                message = f"[parameters] {name} must be {_VALUE_HELP}, not {_show(raw)}{hint}"
+                raise self.error(("parameters", name), message)
+            values.append(Value(name, numbers, self.span(("parameters", name))))
+        return tuple(values)
+
+    def textures(self, value: Any) -> tuple[TextureFile, ...]:
+        return tuple(
+            TextureFile(
+                name,
+                self.file(raw, ("textures", name), Code.TEXTURE),
+                self.span(("textures", name)),
+            )
+            for name, raw in self.mapping(value, ("textures",)).items()
+        )
+
+    def defines(self, value: Any) -> dict[str, str]:
+        defines = {}
+        for name, raw in self.mapping(value, ("defines",)).items():
+            if isinstance(raw, bool) or not isinstance(raw, str | int | float):
+                raise self.error(
+                    ("defines", name),
+                    f"[defines] {name} must be a string or a number, not {_show(raw)}",
+                )
+            defines[name] = str(raw)
+        return defines
+
+    def include_dirs(self, value: Any) -> tuple[Path, ...]:
+        path: Key = ("include_dirs",)
+        if not isinstance(value, list):
+            raise self.error(
+                path, f"'include_dirs' must be a list of directories, not {_show(value)}"
+            )
+        directories = tuple(self.base / self.string(item, path) for item in value)
+        for directory in directories:
+            if not directory.is_dir():
+                raise self.error(path, f"'include_dirs': no such directory {str(directory)!r}")
+        return directories
+
+    # -- values
+
+    def string(self, value: Any, path: Key) -> str:
+        if not isinstance(value, str):
+            raise self.error(path, f"{_label(path)} must be a string, not {_show(value)}")
+        return value
+
+    def file(self, value: Any, path: Key, code: Code) -> Path:
+        file = self.base / self.string(value, path)
+        if not file.is_file():
+            relative = "" if file.is_absolute() else " (relative to the scene's directory)"
+            raise self.error(path, f"{_label(path)}: no such file {str(file)!r}{relative}", code)
+        return file
+
+    def choice(self, value: Any, path: Key, choices: Sequence[str]) -> str:
+        if value not in choices:
+            wanted = " or ".join(repr(c) for c in choices)
+            raise self.error(path, f"{_label(path)} must be {wanted}, not {_show(value)}")
+        return str(value)
+
+    def flag(self, value: Any, path: Key) -> bool:
+        if not isinstance(value, bool):
+            raise self.error(path, f"{_label(path)} must be true or false, not {_show(value)}")
+        return value
+
+    def number(self, value: Any, path: Key) -> float:
+        if isinstance(value, bool) or not isinstance(value, int | float) or not np.isfinite(value):
+            raise self.error(path, f"{_label(path)} must be a finite number, not {_show(value)}")
+        return float(value)
+
+    def numbers(self, value: Any, path: Key, count: int) -> tuple[float, ...]:
+        numbers = numeric_value(value)
+        if numbers is None or numbers.shape != (count,) or any(isinstance(v, bool) for v in value):
+            raise self.error(
+                path, f"{_label(path)} must be a list of {count} numbers, not {_show(value)}"
+            )
+        return tuple(float(v) for v in numbers)
+
+    def size(self, value: Any, path: Key) -> tuple[int, int]:
+        ok = isinstance(value, list) and len(value) == 2
+        ok = ok and all(isinstance(v, int) and not isinstance(v, bool) for v in value)
+        if not ok or not all(0 < v <= MAX_SIDE for v in value):
+            raise self.error(
+                path,
+                f"{_label(path)} must be [width, height] in whole pixels, 1..{MAX_SIDE}, "
+                f"not {_show(value)}",
+            )
+        return value[0], value[1]
+
+    def rows(self, value: Any, path: Key) -> Matrix:
+        numbers = numeric_value(value)
+        if numbers is None or numbers.shape != (4, 4):
+            raise self.error(
+                path,
+                f"{_label(path)} must be a 4x4 matrix, a list of 4 rows of 4 numbers, "
+                f"not {_show(value)}",
+            )
+        return numbers
+
+
+def _label(path: Key) -> str:
+    """How messages name a key: "'effect'", "[output] size", "[[model]] #2 scale"."""
+    if not path:
+        return "the scene"
+    head, *rest = path
+    if head == "model":
+        table = "[[model]]" + (f" #{int(rest.pop(0)) + 1}" if rest else "")
+    elif rest:
+        table = f"[{head}]"
+    else:
+        return repr(head)
+    return " ".join([table, *map(str, rest)])
+
+
+def _unknown_key(key: str, path: Key, allowed: Sequence[str]) -> str:
+    if not path:
+        where = "at the top of the scene"
+    else:
+        where = "in " + (_label(path) if len(path) > 1 or path == ("model",) else f"[{path[0]}]")
+    close = difflib.get_close_matches(key, allowed, n=1)
+    hint = f" (did you mean {close[0]!r}?)" if close else ""
+    return f"unknown key {key!r} {where}{hint}; the keys allowed there are {', '.join(allowed)}"
+
+
+def _show(value: Any) -> str:
+    """`value` as the scene file spells it, cut to 40 characters."""
+    if isinstance(value, bool):
+        text = "true" if value else "false"
+    elif value is None:
+        text = "null"
+    elif isinstance(value, dict):
+        text = "a table"
+    elif isinstance(value, list):
+        text = "[" + ", ".join(_show(v) for v in value) + "]"
+    elif isinstance(value, str):
+        text = json.dumps(value)
+    else:
+        text = str(value)
+    return text if len(text) <= 40 else text[:37] + "..."
+
+
+# ---- where keys are in the TOML text ----------------------------------------------------------
+
+_KEY_PART = r"""[A-Za-z0-9_-]+|"(?:[^"\\]|\\.)*"|'[^']*'"""
+_HEADER = re.compile(
+    rf"\s*(\[\[?)\s*((?:{_KEY_PART})(?:\s*\.\s*(?:{_KEY_PART}))*)\s*\]\]?\s*(#.*)?$"
+)
+_KEY_LINE = re.compile(rf"\s*((?:{_KEY_PART})(?:\s*\.\s*(?:{_KEY_PART}))*)\s*=")
+
+
+class _KeyLocator:
+    """Line, column and width of each key and table header of a TOML text, by key path.
+
+    A best-effort scan, line by line: `[table]` and `[[array]]` headers (counted, so the second
+    `[[model]]` is ("model", 1)), `key = value` lines, skipping the continuation lines of
+    multi-line arrays and strings. A key inside an inline table is found on its parent's line.
+    A path not found falls back to its nearest found parent, then to the first line.
+    """
+
+    def __init__(self, text: str):
+        self.lines = text.splitlines()
+        self.places: dict[Key, tuple[int, int, int]] = {}
+        self._scan()
+
+    def _scan(self) -> None:
+        table: Key = ()
+        counts: dict[Key, int] = {}
+        depth, quote = 0, ""
+        for number, line in enumerate(self.lines, 1):
+            if quote:
+                quote = "" if line.count(quote) % 2 else quote
+                continue
+            if depth > 0:
+                depth += _bracket_change(line)
+                continue
+            header = _HEADER.match(line)
+            if header:
+                table = self._table(header.group(1), _key_parts(header.group(2)), counts)
+                self.places.setdefault(table, (number, header.start(2) + 1, len(header.group(2))))
+                continue
+            key = _KEY_LINE.match(line)
+            if key:
+                path = (*table, *_key_parts(key.group(1)))
+                self.places.setdefault(path, (number, key.start(1) + 1, len(key.group(1))))
+                rest = line[key.end() :]
+                depth = max(0, _bracket_change(rest))
+                quote = next((q for q in ('"""', "'''") if rest.count(q) % 2), "")
+
+    @staticmethod
+    def _table(bracket: str, parts: list[str], counts: dict[Key, int]) -> Key:
+        """The path of a header; array-of-tables names resolve to their latest element."""
+        path: list[str | int] = []
+        for part in parts[:-1] if bracket == "[[" else parts:
+            path.append(part)
+            if tuple(path) in counts:
+                path.append(counts[tuple(path)])
+        if bracket != "[[":
+            return tuple(path)
+        array = (*path, parts[-1])
+        counts[array] = counts.get(array, -1) + 1
+        return (*array, counts[array])
+
+    def find(self, path: Key) -> tuple[int, int, int]:
+        for end in range(len(path), 0, -1):
+            place = self.places.get(path[:end])
+            if place is None:
+                continue
+            if end < len(path) and isinstance(path[end], str):
+                inline = self._inline(place, str(path[end]))
+                if inline is not None:
+                    return inline
+            return place
+        return (1, 1, 1)
+
+    def _inline(self, place: tuple[int, int, int], key: str) -> tuple[int, int, int] | None:
+        """`key = ` after the parent key on its own line (an inline table)."""
+        line_number, col, _ = place
+        pattern = re.compile(rf"(?<![\w-])({re.escape(key)}|\"{re.escape(key)}\")\s*=")
+        match = pattern.search(self.lines[line_number - 1], col)
+        if match is None:
+            return None
+        return (line_number, match.start(1) + 1, len(match.group(1)))
+
+
+def _key_parts(dotted: str) -> list[str]:
+    return [part.strip("\"'") for part in re.findall(_KEY_PART, dotted)]
+
+
+def _bracket_change(text: str) -> int:
+    """Opened minus closed brackets and braces in `text`, outside strings and comments."""
+    change, quote, escaped = 0, "", False
+    for char in text:
+        if quote:
+            escaped = char == "\\" and not escaped and quote == '"'
+            if char == quote and not escaped:
+                quote = ""
+        elif char in "\"'":
+            quote = char
+        elif char == "#":
+            break
+        elif char in "[{":
+            change += 1
+        elif char in "]}":
+            change -= 1
+    return change
+
+
+# ---- parameter values -------------------------------------------------------------------------
+
+
+def numeric_value(value: object) -> npt.NDArray[np.float64] | None:
+    """`value` (a number, a bool, or nested lists of them, as TOML or JSON give it) as a float64
+    array shaped as written; None if it is anything else, ragged, empty or not finite.
+
+    >>> numeric_value([[1, 0], [0, True]]).tolist()
+    [[1.0, 0.0], [0.0, 1.0]]
+    >>> numeric_value([1, [2]]) is None
+    True
+    """
+    if not _nested_numbers(value):
+        return None
+    try:
+        array = np.array(value, dtype=np.float64)
+    except ValueError:  # ragged rows
+        return None
+    return array if np.isfinite(array).all() else None
+
+
+def _nested_numbers(value: object) -> bool:
+    if isinstance(value, list):
+        return bool(value) and all(_nested_numbers(v) for v in value)
+    return isinstance(value, bool | int | float)
+
+
+def load_parameter_file(path: str | PathLike[str]) -> tuple[Value, ...]:
+    """The values of a JSON parameter file, {"Name": value, ...}, each located in the file.
+
+    A value is a number, true/false or (nested) lists of numbers; a matrix is a list of its
+    rows (HLSL rows, XNA's memory order).
+
+    Raises:
+        FxError: if the file is unreadable, not JSON, not one object, or holds another value.
+    """
+    source = _read_source(Path(path), "parameter file")
+    try:
+        data = json.loads(source.text)
+    except json.JSONDecodeError as exc:
+        reason = f"{exc.msg[:1].lower()}{exc.msg[1:]}"
+        span = Span.point(source, exc.lineno, exc.colno)
+        raise FxError.at(
+            Code.OPTION, f"the parameter file is not valid JSON: {reason}", span
+        ) from None
+    if not isinstance(data, dict):
+        message = (
+            f'the parameter file must hold one object, {{"Name": value, ...}}, not {_show(data)}'
+        )
+        raise FxError.at(Code.OPTION, message, Span.point(source, 1, 1))
+    values = []
+    for name, raw in data.items():
+        span = _json_key_span(source, name)
+        numbers = numeric_value(raw)
+        if numbers is None:
+            raise FxError.at(Code.OPTION, f"{name!r} must be {_VALUE_HELP}, not {_show(raw)}", span)
+        values.append(Value(name, numbers, span))
+    return tuple(values)
+
+
+def _json_key_span(source: SourceFile, name: str) -> Span:
+    match = re.search(rf'"{re.escape(name)}"\s*:', source.text)
+    if match is None:
+        return Span.point(source, 1, 1)
+    line = source.text.count("\n", 0, match.start()) + 1
+    col = match.start() - (source.text.rfind("\n", 0, match.start()) + 1) + 1
+    return Span(source.name, line, col, line, col + len(name) + 2, source)
+
+
+def fit_value(
+    parameter: EffectParameter, numbers: npt.NDArray[np.float64]
+) -> npt.NDArray[np.float64]:
+    """`numbers` in `parameter`'s shape: as given, or flat in order (a matrix row after row,
+    XNA's memory order); an FxError for a texture, sampler or a wrong count."""
+    t = parameter.type
+    if isinstance(t, Texture | Sampler) or kind_of(t) is None:
+        what = (
+            "an image file (--texture, or [textures] in a scene)" if isinstance(t, Texture) else ""
+        )
+        takes = f"give it {what}" if what else "it takes no numbers"
+        raise FxError.at(Code.PARAMETER, f"{parameter.name!r} is a {t}: {takes}")
+    shape = value_shape(t)
+    if numbers.shape == shape:
+        return numbers
+    if numbers.size == int(np.prod(shape)):
+        return numbers.reshape(shape)
+    raise FxError.at(
+        Code.PARAMETER,
+        f"{parameter.name!r} is a {t}: it takes {_count(shape)}, not {numbers.size}",
+    )
+
+
+def _count(shape: tuple[int, ...]) -> str:
+    if shape == ():
+        return "one number"
+    if len(shape) == 2:
+        return f"{shape[0] * shape[1]} numbers ({shape[0]} rows of {shape[1]})"
+    return f"{int(np.prod(shape))} numbers"
