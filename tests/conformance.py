@@ -18,7 +18,6 @@ import numpy as np
 import numpy.typing as npt
 
 from fxcompat.compiler import compile_effect
-from fxcompat.content import TextureData
 from fxcompat.runtime.effect import Effect
 from fxcompat.runtime.render import RenderTarget
 from fxcompat.runtime.states import restore_default_states
@@ -119,12 +118,12 @@ def evaluate(
     stage: str,
     inputs: Inputs,
     helpers: str = "",
-    textures: dict[str, TextureData] | None = None,
+    values: dict[str, Any] | None = None,
 ) -> Any:
     """Render the case; returns (samples, 4) float32 results, row i for input row i.
-    `textures` sets texture parameters that `helpers` declares."""
+    `values` sets parameters that `helpers` declares (numbers, arrays, structs, textures)."""
     source = SourceFile("conformance.fx", effect_text(body, stage, helpers))
-    pixels = draw(ctx, source, _point_channels(inputs), ctx.POINTS, textures=textures)
+    pixels = draw(ctx, source, _point_channels(inputs), ctx.POINTS, values=values)
     results = pixels.reshape(SIDE * SIDE, 4)
     assert not np.any(results == MISSING), "a sample's point was not drawn"
     return results
@@ -150,14 +149,14 @@ def draw(
     channels: dict[str, Any],
     primitive: int,
     half_pixel_offset: bool = False,
-    textures: dict[str, TextureData] | None = None,
+    values: dict[str, Any] | None = None,
 ) -> Any:
     """Compile `source`, draw `channels` (float4 vertex data by semantic) as `primitive` with
     its first pass into a SIDE x SIDE RGBA32F target cleared to MISSING; (SIDE, SIDE, 4)."""
     compiled = compile_effect(source, half_pixel_offset=half_pixel_offset)
     effect = Effect(compiled, ctx)
-    for name, texture in (textures or {}).items():
-        effect.parameters[name].set_value(texture)
+    for name, value in (values or {}).items():
+        effect.parameters[name].set_value(value)
     effect_pass = effect.current_technique.passes[0]
     program = effect_pass.program
     target = RenderTarget(ctx, (SIDE, SIDE), float32=True)
@@ -220,12 +219,12 @@ def evaluate_quad(
     clockwise: bool = True,
     half_pixel_offset: bool = False,
     helpers: str = "",
-    textures: dict[str, TextureData] | None = None,
+    values: dict[str, Any] | None = None,
 ) -> Any:
     """Render a full-screen quad whose pixel shader returns `result` (HLSL, float4), given
     `input.P` = the D3D pixel coordinates (x right, y down) interpolated, `vpos` and `face`.
     `clockwise`: D3D's front-facing winding, else the back face is drawn. `helpers` and
-    `textures` as for `evaluate`. (SIDE, SIDE, 4)."""
+    `values` as for `evaluate`. (SIDE, SIDE, 4)."""
     source = SourceFile("quad.fx", _QUAD_EFFECT.format(result=result, helpers=helpers))
     # Corners in D3D clip space (+y up) and the pixel coordinates there (+y down).
     corners = np.array([[-1, 1], [1, 1], [1, -1], [-1, -1]], dtype=np.float64)
@@ -234,4 +233,4 @@ def evaluate_quad(
     coordinates = np.column_stack([pixel, np.zeros((4, 2))])
     order = [0, 1, 2, 0, 2, 3] if clockwise else [0, 2, 1, 0, 3, 2]
     channels = {"POSITION0": position[order], "TEXCOORD0": coordinates[order]}
-    return draw(ctx, source, channels, ctx.TRIANGLES, half_pixel_offset, textures)
+    return draw(ctx, source, channels, ctx.TRIANGLES, half_pixel_offset, values)

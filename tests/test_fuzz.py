@@ -93,22 +93,6 @@ def test_constant_index_out_of_bounds_is_x3504(index: str) -> None:
     assert found == [("X3504", f"index {int(index)} is out of bounds for 'float3x3' (0 to 2)")]
 
 
-def test_struct_parameters_are_reported_unsupported_not_left_zero(tmp_path: Any) -> None:
-    from fxcompat.compiler import compile_effect
-
-    path = tmp_path / "struct_param.fx"
-    path.write_text(
-        "struct Light { float4 colour; };\nLight Sun;\n"
-        "float4 VS(float4 p : POSITION0) : POSITION0 { return p; }\n"
-        "float4 PS() : COLOR0 { return Sun.colour; }\n"
-        "technique T { pass P { VertexShader = compile vs_2_0 VS();"
-        " PixelShader = compile ps_2_0 PS(); } }\n"
-    )
-    with pytest.raises(FxError, match="struct-typed parameter 'Sun' is not supported yet") as info:
-        compile_effect(path)
-    assert info.value.diagnostics[0].span.line == 2  # type: ignore[union-attr]
-
-
 def test_a_prototype_is_completed_by_its_later_definition(tmp_path: Any) -> None:
     from fxcompat.compiler import compile_effect
 

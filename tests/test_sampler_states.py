@@ -135,7 +135,7 @@ def test_mip_lod_bias_shifts_the_implicit_level(ctx: Any, bias: float) -> None:
     texture = random_texture("2D", seed=10)
     helpers = with_states(SAMPLER.format(dim="2D"), MipMapLodBias=str(bias))
     got = evaluate_quad(ctx, "tex2D(S, input.P.xy * 0.25)", helpers=helpers,
-                        textures={"Tex": texture})  # fmt: skip
+                        values={"Tex": texture})  # fmt: skip
     centres = (np.indices((SIDE, SIDE))[::-1].reshape(2, -1).T + 0.5) * 0.25
     coords = np.column_stack([centres, np.zeros(COUNT)])
     expected = filtered_sample(texture, coords, np.full(COUNT, 1.0 + bias), "point", "linear")

@@ -173,7 +173,7 @@ def test_implicit_lod_fetch_matches_numpy(ctx: Any, dim: str, form: str, k: int)
     hlsl, biased = QUAD_FORMS[form]
     coords_hlsl, coords = quad_coordinates(dim, k)
     result = hlsl.format(n=dim, c=coords_hlsl, pad=PADDING[dim], bias=BIAS_HLSL)
-    got = evaluate_quad(ctx, result, helpers=declarations(dim, result), textures={"Tex": texture})
+    got = evaluate_quad(ctx, result, helpers=declarations(dim, result), values={"Tex": texture})
     lod = k + biased * bias_values()
     expected = sample(texture, coords, lod)
     np.testing.assert_allclose(

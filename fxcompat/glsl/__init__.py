@@ -8,6 +8,7 @@ CLI reports.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 
 from fxcompat.diagnostics import Code, Diagnostic, DiagnosticSink
@@ -20,6 +21,7 @@ from fxcompat.glsl.interface import (
     Interface,
     SamplerBinding,
     Uniform,
+    UniformLeaf,
     Varying,
     alpha_test_condition,
     fixed_function_pixel,
@@ -214,8 +216,8 @@ def _record_uniforms(
         if symbol.type == Sampler("STATE"):
             continue  # a D3D10 SamplerState: bound through its texture pairs
         if _holds_struct(symbol.type):
-            message = f"struct-typed parameter {symbol.name!r} is not supported yet"
-            sink.error(Code.UNSUPPORTED, message, symbol.span)
+            leaves = tuple(_struct_leaves(glsl_name, symbol.type, naming, ()))
+            interface.uniforms.append(Uniform(symbol.name, glsl_name, symbol.type, leaves))
         elif isinstance(symbol.type, Sampler):
             state = model.samplers.get(symbol.name)
             texture = state.texture if state else None
@@ -241,6 +243,21 @@ def _record_texture_pairs(
             sampler.name, glsl_name, texture.name, unit, sampled_dimension(texture.type)
         )
         interface.samplers.append(binding)
+
+
+def _struct_leaves(
+    prefix: str, t: Type, naming: Naming, path: tuple[str | int, ...]
+) -> Iterator[UniformLeaf]:
+    """The non-struct members of a struct-typed uniform, as GL names them."""
+    if isinstance(t, Struct):
+        for f in t.fields:
+            name = naming.fields.get(f.name, f.name)
+            yield from _struct_leaves(f"{prefix}.{name}", f.type, naming, (*path, f.name))
+    elif isinstance(t, Array) and _holds_struct(t.element):
+        for index in range(t.length):
+            yield from _struct_leaves(f"{prefix}[{index}]", t.element, naming, (*path, index))
+    else:
+        yield UniformLeaf(prefix, path, t)
 
 
 def _holds_struct(t: Type) -> bool:

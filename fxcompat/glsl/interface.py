@@ -83,11 +83,23 @@ class FragmentOutput:
 
 
 @dataclass(frozen=True, slots=True)
+class UniformLeaf:
+    # One non-struct member of a struct-typed uniform: its GLSL name as the driver lists it
+    # (`Sun.Color`, `Lights[1].Power`), its place in the parameter's value (("Color",),
+    # (1, "Power")), and its HLSL type.
+    glsl_name: str
+    path: tuple[str | int, ...]
+    type: Type
+
+
+@dataclass(frozen=True, slots=True)
 class Uniform:
-    # An effect parameter as the shaders see it: HLSL name, GLSL name, HLSL type.
+    # An effect parameter as the shaders see it: HLSL name, GLSL name, HLSL type; a struct
+    # (or array of structs) also lists its leaves, which GL sets one by one.
     name: str
     glsl_name: str
     type: Type
+    leaves: tuple[UniformLeaf, ...] = ()
 
 
 @dataclass(frozen=True, slots=True)

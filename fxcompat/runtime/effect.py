@@ -14,19 +14,19 @@ from collections.abc import Iterator
 from typing import Any
 
 import numpy as np
-import numpy.typing as npt
 
 from fxcompat.compiler import CompiledEffect
 from fxcompat.content import MeshData, TextureData, build_vertex_channels
 from fxcompat.diagnostics import Code, DiagnosticSink, FxError
-from fxcompat.effect import Parameter, Pass, value_shape
+from fxcompat.effect import Parameter, Pass
 from fxcompat.glsl import PassGLSL
-from fxcompat.glsl.interface import HALF_PIXEL_UNIFORM
+from fxcompat.glsl.interface import HALF_PIXEL_UNIFORM, UniformLeaf
 from fxcompat.runtime import states as st
 from fxcompat.runtime.context import shared_context
 from fxcompat.runtime.textures import GpuTexture, check_dimension, make_sampler, upload_texture
+from fxcompat.runtime.values import checked_value, value_at, value_bytes, zero_value
 from fxcompat.source import Span
-from fxcompat.types import Array, Kind, Sampler, Texture, kind_of
+from fxcompat.types import Array, Sampler, Texture
 
 # Where drivers put (file id, line) in a compile log: Mesa `0:12(5): error`, NVIDIA `0(12) :`.
 _DRIVER_LINES = (re.compile(r"\b(\d+):(\d+)\(\d+\)"), re.compile(r"\b(\d+)\((\d+)\) :"))
@@ -39,7 +39,7 @@ class EffectParameter:
         self.declaration = declaration
         self._value: Any = None
         self.version = 0  # bumped on every set, so cached GL textures know when to re-upload
-        self._bytes: tuple[int, bytes] | None = None  # (version, uniform bytes)
+        self._bytes: tuple[int, dict[tuple[Any, ...], bytes]] | None = None  # version, by leaf
 
     name = property(lambda self: self.declaration.name)
     semantic = property(lambda self: self.declaration.semantic)
@@ -55,7 +55,7 @@ class EffectParameter:
             return self.declaration.default
         if isinstance(self.type, Texture | Sampler):
             return None
-        return np.zeros(value_shape(self.type))
+        return zero_value(self.type)
 
     def set_value(self, value: Any) -> None:
         """Set a number/array of the parameter's shape, or a TextureData for a texture."""
@@ -71,32 +71,22 @@ class EffectParameter:
                 check_dimension(value, t.dim, self.name)
             self._value = value
         else:
-            self._value = self._checked_array(value)
+            self._value = checked_value(self.name, t, value, self.value)
         self.version += 1
 
-    def _checked_array(self, value: Any) -> npt.NDArray[np.float64]:
-        shape = value_shape(self.type)
-        try:
-            # A copy, as XNA's SetValue copies: editing the caller's array later changes nothing.
-            array = np.array(value, dtype=np.float64)
-        except (TypeError, ValueError):
-            raise FxError.at(
-                Code.PARAMETER, f"{self.name!r} expects a {self.type} value, not {value!r}"
-            ) from None
-        if array.size == 1 and shape == ():
-            array = array.reshape(())
-        if array.shape != shape:
-            raise FxError.at(
-                Code.PARAMETER,
-                f"{self.name!r} is a {self.type}: expected shape {shape}, got {array.shape}",
-            )
-        return array
-
-    def uniform_bytes(self) -> bytes:
-        """The value as the GLSL uniform reads it, packed once per value set."""
+    def uniform_bytes(self, leaf: UniformLeaf | None = None) -> bytes:
+        """The value (or, for a struct, one leaf of it) as its GLSL uniform reads it, packed
+        once per value set."""
         if self._bytes is None or self._bytes[0] != self.version:
-            self._bytes = (self.version, _uniform_bytes(self))
-        return self._bytes[1]
+            self._bytes = (self.version, {})
+        packed = self._bytes[1]
+        key = leaf.path if leaf is not None else ()
+        if key not in packed:
+            if leaf is None:
+                packed[key] = value_bytes(self.value, self.type)
+            else:
+                packed[key] = value_bytes(value_at(self.value, leaf.path), leaf.type)
+        return packed[key]
 
     def __repr__(self) -> str:
         return f"EffectParameter({self.name!r}, {self.type})"
@@ -141,7 +131,8 @@ class EffectPass:
         self.name = model.name
         self.annotations = model.annotations
         self._program: Any = None
-        self._uniforms: list[tuple[Any, EffectParameter]] = []
+        # (GL uniform, parameter, struct leaf or None, bytes the driver keeps of it)
+        self._uniforms: list[tuple[Any, EffectParameter, UniformLeaf | None, int | None]] = []
         self._half_pixel: Any = None
         # id(mesh) -> (mesh, vertex array); the mesh is held so its id cannot be reused by
         # another mesh while the entry exists.
@@ -167,11 +158,18 @@ class EffectPass:
         # What apply() feeds, resolved once: the driver may have optimized members away, and
         # moderngl's `name in program` walks every member.
         members = set(program)
-        self._uniforms = [
-            (program[u.glsl_name], self.effect.parameters[u.name])
-            for u in self.glsl.interface.uniforms
-            if u.glsl_name in members
-        ]
+        self._uniforms = []
+        for u in self.glsl.interface.uniforms:
+            parameter = self.effect.parameters[u.name]
+            for name, leaf in (
+                [(u.glsl_name, None)]
+                if not u.leaves
+                else [(leaf.glsl_name, leaf) for leaf in u.leaves]
+            ):
+                if name in members:
+                    uniform = program[name]
+                    limit = _active_bytes(uniform, leaf.type if leaf else u.type)
+                    self._uniforms.append((uniform, parameter, leaf, limit))
         for binding in self.glsl.interface.samplers:
             if binding.glsl_name in members:
                 program[binding.glsl_name].value = binding.unit  # units never change
@@ -183,8 +181,8 @@ class EffectPass:
         """Upload parameters, bind textures and samplers, set the pass's render states."""
         if self._program is None:
             self._program = self._compile()  # also resolves what is fed below
-        for uniform, parameter in self._uniforms:
-            uniform.write(parameter.uniform_bytes())
+        for uniform, parameter, leaf, limit in self._uniforms:
+            uniform.write(parameter.uniform_bytes(leaf)[:limit])
         for binding in self.glsl.interface.samplers:
             texture = self.effect.gl_texture(binding.texture, binding.dimension)
             texture.use(location=binding.unit)
@@ -352,14 +350,10 @@ class Effect:
         return twin
 
 
-def _uniform_bytes(parameter: EffectParameter) -> bytes:
-    value = np.asarray(parameter.value)
-    kind = kind_of(parameter.type)
-    if isinstance(parameter.type, Array):
-        kind = kind_of(parameter.type.element)
-    if kind in (Kind.INT, Kind.BOOL):
-        return np.ascontiguousarray(value, dtype="i4").tobytes()
-    if kind is Kind.UINT:
-        return np.ascontiguousarray(value, dtype="u4").tobytes()
-    # Row-major float32 bytes: for matrices this is XNA memory order, read by GLSL as columns.
-    return np.ascontiguousarray(value, dtype="f4").tobytes()
+def _active_bytes(uniform: Any, t: Any) -> int | None:
+    """How many bytes of an array uniform the driver kept: it may drop the elements past the
+    last one the shaders read, and moderngl refuses a write of the whole declared array."""
+    if not isinstance(t, Array) or uniform.array_length >= t.length:
+        return None
+    element = len(value_bytes(zero_value(t.element), t.element))
+    return int(uniform.array_length) * element

@@ -1,0 +1,116 @@
+"""Effect parameters of every type reach the shaders: scalars (bool, int, float), vectors,
+matrices in XNA memory order, arrays (of vectors, matrices, bools), structs with array
+members, arrays of structs. Each case sets values through `parameters[...].set_value`, draws,
+and reads the RGBA32F result back; defaults from initializers hold until set."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import pytest
+
+from fxcompat.compiler import compile_effect
+from fxcompat.diagnostics import FxError
+from fxcompat.runtime.effect import Effect
+from fxcompat.source import SourceFile
+from tests.conformance import effect_text, evaluate, random_inputs
+
+DECLARATIONS = """
+struct Light { float3 Direction; float4 Color; float Power[2]; };
+Light Sun = { float3(0, -1, 0), float4(1, 0.5, 0.25, 1), { 2, 3 } };
+Light Lamps[2];
+float4 Tints[3] = { float4(1, 0, 0, 1), float4(0, 1, 0, 1), float4(0, 0, 1, 1) };
+float4x4 Bones[2];
+float3x2 Skew;
+int Mode = 2;
+bool Flags[2] = { true, false };
+float Scale = 0.5;
+"""
+INPUTS = random_inputs(1, -1.0, 1.0)
+
+
+def read(ctx: Any, expression: str, values: dict[str, Any] | None = None) -> Any:
+    """`expression` (HLSL, float4) evaluated at every sample; the first sample's result."""
+    body = f"    return {expression};"
+    got = evaluate(ctx, body, "pixel", INPUTS, DECLARATIONS, values)
+    assert np.all(got == got[0])  # no per-sample input is read
+    return got[0]
+
+
+def test_defaults_from_initializers_hold_until_set(ctx: Any) -> None:
+    np.testing.assert_allclose(read(ctx, "Sun.Color * Sun.Power[1]"), [3, 1.5, 0.75, 3])
+    np.testing.assert_allclose(read(ctx, "Tints[2] * Mode + (Flags[0] ? 1 : 0)"), [1, 1, 3, 3])
+    np.testing.assert_allclose(read(ctx, "float4(Scale, Flags[1], 0, 0)"), [0.5, 0, 0, 0])
+
+
+def test_struct_fields_are_set_by_mapping_and_others_keep_their_values(ctx: Any) -> None:
+    values = {"Sun": {"Power": [5, 7]}}
+    np.testing.assert_allclose(read(ctx, "Sun.Color * Sun.Power[1]", values), [7, 3.5, 1.75, 7])
+    np.testing.assert_allclose(
+        read(ctx, "float4(Sun.Direction, Sun.Power[0])", values), [0, -1, 0, 5]
+    )
+
+
+def test_arrays_of_structs(ctx: Any) -> None:
+    lamps = [
+        {"Color": [1, 2, 3, 4], "Power": [1, 10]},
+        {"Color": [5, 6, 7, 8], "Direction": [1, 1, 1], "Power": [100, 1000]},
+    ]
+    got = read(ctx, "Lamps[1].Color * Lamps[0].Power[1] + Lamps[1].Power[0]", {"Lamps": lamps})
+    np.testing.assert_allclose(got, [150, 160, 170, 180])
+    np.testing.assert_allclose(
+        read(ctx, "float4(Lamps[1].Direction, 0)", {"Lamps": lamps}), [1, 1, 1, 0]
+    )
+
+
+def test_matrix_arrays_and_non_square_matrices_in_xna_order(ctx: Any) -> None:
+    rng = np.random.default_rng(3)
+    bones = rng.uniform(-1, 1, (2, 4, 4))
+    skew = rng.uniform(-1, 1, (3, 2))
+    values = {"Bones": bones, "Skew": skew}
+    v = np.array([0.5, -1.0, 2.0, 1.0])
+    got = read(ctx, "mul(float4(0.5, -1, 2, 1), Bones[1])", values)
+    np.testing.assert_allclose(got, v @ bones[1], rtol=1e-5, atol=1e-6)
+    got = read(ctx, "float4(mul(float3(1, 2, 3), Skew), Skew._m21, Skew[1][0])", values)
+    np.testing.assert_allclose(
+        got, [*(np.array([1, 2, 3]) @ skew), skew[2, 1], skew[1, 0]], rtol=1e-5
+    )
+
+
+def test_ints_and_bools(ctx: Any) -> None:
+    values = {"Mode": 7, "Flags": [False, True]}
+    np.testing.assert_allclose(
+        read(ctx, "float4(Mode, Flags[0], Flags[1], Mode / 2)", values), [7, 0, 1, 3]
+    )
+
+
+@pytest.mark.parametrize(
+    ("name", "value", "message"),
+    [
+        ("Sun", [1, 2, 3], "'Sun' is a struct Light: give a mapping of its fields"),
+        (
+            "Sun",
+            {"Colour": [1, 1, 1, 1]},
+            r"struct Light has no field 'Colour' \(it has: Direction, Color, Power\)",
+        ),
+        (
+            "Sun",
+            {"Power": [1, 2, 3]},
+            r"'Sun.Power' is a float\[2\]: expected shape \(2,\), got \(3,\)",
+        ),
+        ("Lamps", [{}], r"'Lamps' is a Light\[2\]: give 2 values, not 1"),
+        ("Lamps", [{}, {"Color": "red"}], "'Lamps\\[1\\].Color' expects a float4 value"),
+        ("Bones", np.eye(4), r"'Bones' is a float4x4\[2\]: expected shape \(2, 4, 4\)"),
+        ("Nope", 1, "the effect has no parameter 'Nope'"),
+    ],
+)
+def test_a_wrong_value_names_the_parameter_and_the_type(
+    ctx: Any, name: str, value: Any, message: str
+) -> None:
+    text = effect_text("    return Sun.Color;", "pixel", DECLARATIONS)
+    effect = Effect(compile_effect(SourceFile("p.fx", text)), ctx)
+    before = {p.name: p.version for p in effect.parameters}
+    with pytest.raises(FxError, match=message):
+        effect.parameters[name].set_value(value)
+    assert {p.name: p.version for p in effect.parameters} == before  # nothing half set
