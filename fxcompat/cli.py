@@ -111,6 +111,14 @@ def _parser() -> argparse.ArgumentParser:
         help="png (RGBA8) or npy (the RGBA32F pixels as h x w x 4 float32); "
         "default: from the output's suffix",
     )
+    render.add_argument(
+        "--msaa",
+        type=int,
+        choices=(0, 1, 2, 4, 8, 16),
+        default=0,
+        metavar="N",
+        help="multisampled antialiasing, N samples per pixel (default 0: none)",
+    )
     render.add_argument("--timings", action="store_true", help="print the time of each stage")
     render.add_argument("-o", "--output", type=Path, required=True, help="file to write")
     _add_half_pixel_argument(render)
@@ -296,6 +304,7 @@ _SCENE_OPTIONS = {
     "clear": "--clear",
     "keep_alpha": "--keep-alpha",
     "format": "--format",
+    "msaa": "--msaa",
     "defines": "-D",
     "include_dirs": "-I",
 }
@@ -342,6 +351,7 @@ def scene_from_options(args: argparse.Namespace) -> Scene:
         size=parse_size(args.size or "512x512"),
         format=args.format,
         keep_alpha=args.keep_alpha,
+        samples=args.msaa,
         camera=None if source == "quad" else Camera(),
         values=tuple(values),
         textures=tuple(textures),

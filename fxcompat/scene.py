@@ -121,7 +121,8 @@ def draw_scene(
     unclamped float32 of an RGBA32F target. Alpha is made opaque unless `scene.keep_alpha`."""
     explicit = {v.name for v in scene.values} | {t.name for t in scene.textures}
     ctx = effect.ctx
-    target = RenderTarget(ctx, scene.size, float32=float32)
+    samples = min(scene.samples, ctx.max_samples) if scene.samples > 1 else 0
+    target = RenderTarget(ctx, scene.size, float32=float32, samples=samples)
     try:
         target.clear(scene.clear)
         ctx.viewport = (0, 0, *scene.size)

@@ -103,6 +103,7 @@ class Scene:
     format: str | None = None
     clear: RGBA = CORNFLOWER_BLUE
     keep_alpha: bool = False
+    samples: int = 0  # multisampled antialiasing: samples per pixel (0: none)
     camera: Camera | None = field(default_factory=Camera)
     values: tuple[Value, ...] = ()
     textures: tuple[TextureFile, ...] = ()
@@ -139,7 +140,8 @@ def _rotation_z(radians: float) -> Matrix:
 _TOP_KEYS = tuple(
     "effect technique defines include_dirs output camera model parameters textures".split()
 )
-_OUTPUT_KEYS = ("size", "format", "clear", "keep_alpha")
+_OUTPUT_KEYS = ("size", "format", "clear", "keep_alpha", "samples")
+SAMPLE_COUNTS = (0, 1, 2, 4, 8, 16)  # multisampling: 0 or 1 is none
 _CAMERA_KEYS = ("position", "target", "up", "fov_degrees", "near", "far")
 _MODEL_KEYS = ("path", "translation", "rotation_degrees", "scale", "world")
 _TOML_AT = re.compile(r"\s*\(at line (\d+), column (\d+)\)\s*$")
@@ -256,6 +258,7 @@ class _SceneReader:
             "format": lambda v, path: self.choice(v, path, FORMATS),
             "clear": lambda v, path: self.numbers(v, path, 4),
             "keep_alpha": self.flag,
+            "samples": self.samples,
         }
         table = self.table(value, ("output",), _OUTPUT_KEYS)
         return {key: read[key](v, ("output", key)) for key, v in table.items()}
@@ -421,6 +424,12 @@ class _SceneReader:
                 path, f"{_label(path)} must be a list of {count} numbers, not {_show(value)}"
             )
         return tuple(float(v) for v in numbers)
+
+    def samples(self, value: Any, path: Key) -> int:
+        if isinstance(value, bool) or value not in SAMPLE_COUNTS:
+            counts = ", ".join(map(str, SAMPLE_COUNTS))
+            raise self.error(path, f"{_label(path)} must be one of {counts}, not {_show(value)}")
+        return int(value)
 
     def size(self, value: Any, path: Key) -> tuple[int, int]:
         ok = isinstance(value, list) and len(value) == 2

@@ -312,7 +312,7 @@ def test_an_unknown_key_lists_the_keys_allowed_and_shows_the_line(lab: Path) -> 
     first, source, caret = str(raised.value).splitlines()
     assert first.endswith(
         "unknown key 'alpha' in [output] (did you mean 'keep_alpha'?); "
-        "the keys allowed there are size, format, clear, keep_alpha"
+        "the keys allowed there are size, format, clear, keep_alpha, samples"
     )
     assert (source.strip(), caret.strip()) == ("alpha = true", "^~~~~")
 
@@ -376,3 +376,25 @@ def test_paths_are_relative_to_the_scene_file(ctx: Any, lab: Path) -> None:
     assert scene.effect == nested / "local.fx"
     assert scene.models[0].source == nested / "../../models/sphere.obj"
     assert scene.camera is not None  # a mesh, so the default camera
+
+
+def test_msaa_smooths_the_edges_of_a_scene(lab: Path) -> None:
+    # A sphere's silhouette: without multisampling its edge pixels are background or sphere;
+    # with 4 samples some are in between.
+    images = {}
+    for samples in (0, 4):
+        text = NORMAL_MAP_SCENE.replace("[output]\n", f"[output]\nsamples = {samples}\n")
+        scene = write(lab, text, f"msaa{samples}.toml")
+        images[samples] = render_scene(load_scene(scene))[..., :3].astype(int)
+
+    def levels(image: np.ndarray) -> int:
+        return len({tuple(p) for p in image.reshape(-1, 3)})
+
+    assert levels(images[4]) > levels(images[0])
+    np.testing.assert_array_equal(images[4][12, 16], images[0][12, 16])  # the middle agrees
+
+
+def test_msaa_must_be_a_sample_count(lab: Path) -> None:
+    scene = write(lab, GOOD_HEAD + QUAD + "[output]\nsamples = 3\n")
+    with pytest.raises(FxError, match=r"\[output\] samples must be one of 0, 1, 2, 4, 8, 16"):
+        load_scene(scene)
