@@ -218,3 +218,33 @@ def test_set_value_copies_the_array(ctx: Any, tmp_path: Path) -> None:
     effect.parameters["WorldViewProjection"].set_value(world)
     world[0, 0] = 5.0  # the caller's array changes afterwards; the parameter must not
     assert effect.parameters["WorldViewProjection"].value[0, 0] == 1.0
+
+
+TWO_TECHNIQUES_FX = """\
+texture Flat;
+texture Sky;
+sampler FlatSampler = sampler_state { Texture = <Flat>; };
+samplerCUBE SkySampler = sampler_state { Texture = <Sky>; };
+float4 VS(float4 p : POSITION0, inout float2 uv : TEXCOORD0) : POSITION0 { return p; }
+float4 FlatPS(float2 uv : TEXCOORD0) : COLOR0 { return tex2D(FlatSampler, uv); }
+float4 SkyPS(float2 uv : TEXCOORD0) : COLOR0 { return texCUBE(SkySampler, float3(uv, 1)); }
+technique UsesFlat
+{ pass P0 { VertexShader = compile vs_2_0 VS(); PixelShader = compile ps_2_0 FlatPS(); } }
+technique UsesSky
+{ pass P0 { VertexShader = compile vs_2_0 VS(); PixelShader = compile ps_2_0 SkyPS(); } }
+"""
+
+
+def test_only_what_the_technique_reads_is_uploaded(ctx: Any, tmp_path: Path) -> None:
+    # `Sky` holds a 2D image, which its samplerCUBE cannot read: drawing the technique that
+    # reads only `Flat` never touches it (and the quad has no normals, which nothing reads).
+    path = tmp_path / "two.fx"
+    path.write_text(TWO_TECHNIQUES_FX)
+    effect = fxcompat.load_effect(path, ctx=ctx)
+    effect.parameters["Flat"].set_value(TextureData((checker(2),)))
+    effect.parameters["Sky"].set_value(TextureData((checker(2),), name="flat.png"))
+    image = render_effect(effect, screen_quad(), (4, 4))
+    assert image[..., 0].max() > 0  # the checker was uploaded and read
+    effect.current_technique = effect.techniques["UsesSky"]
+    with pytest.raises(fxcompat.FxError, match="'Sky' is read as a cube texture"):
+        render_effect(effect, screen_quad(), (4, 4))
