@@ -121,16 +121,8 @@ def compose_world(
     """
     a, b, c = np.radians(rotation_degrees)
     m = np.diag([*map(float, scale), 1.0])
-    m = m @ xna.create_rotation_x(a) @ xna.create_rotation_y(b) @ _rotation_z(c)
+    m = m @ xna.create_rotation_x(a) @ xna.create_rotation_y(b) @ xna.create_rotation_z(c)
     m[3, :3] += translation
-    return m
-
-
-def _rotation_z(radians: float) -> Matrix:
-    """`Matrix.CreateRotationZ`."""
-    c, s = np.cos(radians), np.sin(radians)
-    m = np.eye(4)
-    m[0, 0], m[0, 1], m[1, 0], m[1, 1] = c, s, -s, c
     return m
 
 

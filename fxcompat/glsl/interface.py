@@ -361,8 +361,9 @@ class EntryWrapper:
         return _converted(varying.name, varying.type, slot.type)
 
 
-# D3D9's alpha test functions as GLSL comparisons of the pixel's alpha with AlphaRef.
-_ALPHA_COMPARE = {
+# D3D9's compare functions (D3DCMP_*: alpha, depth, stencil tests) as GLSL comparison
+# operators; never and always compare nothing.
+D3D_COMPARE_OPERATORS: dict[str, str | None] = {
     "never": None,
     "less": "<",
     "equal": "==",
@@ -384,7 +385,7 @@ def alpha_test_condition(function: str, reference: int) -> str:
     """
     if function == "never":
         return "false"
-    op = _ALPHA_COMPARE.get(function)
+    op = D3D_COMPARE_OPERATORS.get(function)
     if op is None:
         return "true"
     alpha = "floor(clamp(o_COLOR0.a, 0.0, 1.0) * 255.0 + 0.5)"

@@ -17,6 +17,7 @@ from typing import Any
 
 from fxcompat.diagnostics import Code, DiagnosticSink, FxError
 from fxcompat.effect.model import Color, Pass, Reference, SamplerState
+from fxcompat.glsl.interface import D3D_COMPARE_OPERATORS
 
 GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL = 0x0200, 0x0201, 0x0202, 0x0203
 GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS = 0x0204, 0x0205, 0x0206, 0x0207
@@ -26,15 +27,9 @@ GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_LINEAR = 0x2702, 0x2703
 GL_REPEAT, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER = 0x2901, 0x812F, 0x812D
 GL_MIRRORED_REPEAT, GL_MIRROR_CLAMP_TO_EDGE = 0x8370, 0x8743
 
+# moderngl spells depth functions as comparison operators, with "0" and "1" for never/always.
 _DEPTH_FUNCS = {
-    "never": "0",
-    "less": "<",
-    "equal": "==",
-    "lessequal": "<=",
-    "greater": ">",
-    "notequal": "!=",
-    "greaterequal": ">=",
-    "always": "1",
+    name: op or ("0" if name == "never" else "1") for name, op in D3D_COMPARE_OPERATORS.items()
 }
 _BLEND_FACTORS = {
     "zero": 0,

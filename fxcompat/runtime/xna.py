@@ -61,6 +61,14 @@ def create_rotation_x(radians: float) -> Matrix:
     return m
 
 
+def create_rotation_z(radians: float) -> Matrix:
+    """`Matrix.CreateRotationZ`."""
+    c, s = np.cos(radians), np.sin(radians)
+    m = np.eye(4)
+    m[0, 0], m[0, 1], m[1, 0], m[1, 1] = c, s, -s, c
+    return m
+
+
 def create_scale(scale: float) -> Matrix:
     m = np.eye(4) * scale
     m[3, 3] = 1.0
