@@ -303,6 +303,13 @@ def _first(items: tuple[Any, ...], cls: type) -> Any:
     return found[0] if found else None
 
 
+# The D3D9 states the extra arguments of D3D10's Set*State calls give, in order.
+_STATE_CALL_EXTRAS = {
+    "blendstate": ("BlendFactor", "MultiSampleMask"),
+    "depthstencilstate": ("StencilRef",),
+}
+
+
 class ToAst:
     """Builds ast nodes as the parser reduces; one method per grammar rule or alias.
 
@@ -490,7 +497,9 @@ class ToAst:
         )
 
     def pass_(self, meta: Any, items: list[Any]) -> ast.Pass:
-        _, name, annotations, *states = items
+        _, name, annotations, *written = items
+        # A D3D10 Set*State call can set two or three states (see state_call).
+        states = [s for item in written for s in (item if isinstance(item, tuple) else (item,))]
         return ast.Pass(_opt_str(name), annotations or (), tuple(states), span=self._span(meta))
 
     def state_assign(self, meta: Any, items: list[Any]) -> ast.StateAssign:
@@ -501,12 +510,21 @@ class ToAst:
     def state_name(self, meta: Any, items: list[Any]) -> str:
         return str(items[0])
 
-    def state_call(self, meta: Any, items: list[Any]) -> ast.StateAssign:
-        """D3D10 `SetVertexShader(CompileShader(vs_4_0, VS()))` as the D3D9 state it sets;
-        extra arguments (blend factor, sample mask, stencil reference) are dropped."""
-        name, value, *_extra = items
+    def state_call(self, meta: Any, items: list[Any]) -> ast.StateAssign | tuple[Any, ...]:
+        """D3D10 `SetVertexShader(CompileShader(vs_4_0, VS()))` as the D3D9 state it sets.
+
+        `SetBlendState(B, factor, mask)` also sets BlendFactor and MultiSampleMask, and
+        `SetDepthStencilState(D, ref)` StencilRef, the D3D9 states those arguments are.
+        """
+        name, value, *extra = items
         state = str(name)[3:] if str(name).startswith("Set") else str(name)
-        return ast.StateAssign(state, None, value, span=self._span(meta))
+        span = self._span(meta)
+        first = ast.StateAssign(state, None, value, span=span)
+        names = _STATE_CALL_EXTRAS.get(state.lower(), ())
+        if not extra or not names:
+            return first
+        rest = [ast.StateAssign(n, None, v, span=span) for n, v in zip(names, extra, strict=False)]
+        return (first, *rest)
 
     def compile_shader10(self, meta: Any, items: list[Any]) -> ast.CompileShader:
         _, profile, entry, args = items

@@ -657,11 +657,15 @@ def test_d3d10_state_objects_are_typed_and_passes_reference_them() -> None:
         "NoCull": {"CullMode": "none", "FillMode": "wireframe"},
     }
     assert built.state_objects["NoCull"].kind == "RasterizerState"
-    values = [s.value for s in built.techniques[0].passes[0].states]
-    assert values == [
-        Reference("AlphaBlend", "BlendState"),
-        Reference("NoDepth", "DepthStencilState"),
-        Reference("NoCull", "RasterizerState"),
+    states = [(s.name, s.value) for s in built.techniques[0].passes[0].states]
+    # The Set calls' extra arguments are the D3D9 states they stand for.
+    assert states == [
+        ("BlendState", Reference("AlphaBlend", "BlendState")),
+        ("BlendFactor", Color(0.0, 0.0, 0.0, 0.0)),
+        ("MultiSampleMask", 0xFFFFFFFF),
+        ("DepthStencilState", Reference("NoDepth", "DepthStencilState")),
+        ("StencilRef", 0),
+        ("RasterizerState", Reference("NoCull", "RasterizerState")),
     ]
 
 

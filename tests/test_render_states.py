@@ -482,3 +482,92 @@ def test_passes_applied_one_after_another_each_get_their_own_states(ctx: Any, ta
     added = to8(np.clip(to8(SRC) / 255 * 2, 0, 1))
     expected = np.where(TOP_MASK[..., None], added, to8(SRC))
     np.testing.assert_allclose(t.read(), expected, atol=BLEND_TOLERANCE)
+
+
+# ---- D3D10 state objects ---------------------------------------------------------------------
+
+EFFECT10 = """\
+float4 Color = float4(1, 1, 1, 1);
+float Depth = 0.5;
+{objects}
+float4 VS(float4 position : POSITION0, inout float4 color : COLOR0) : SV_Position
+{{
+    return float4(position.xy, Depth, 1);
+}}
+float4 PS(float4 color : COLOR0) : SV_Target {{ return Color; }}
+technique10 States
+{{
+    pass P0
+    {{
+        {calls}
+        SetVertexShader(CompileShader(vs_4_0, VS()));
+        SetPixelShader(CompileShader(ps_4_0, PS()));
+    }}
+}}
+"""
+
+
+def d3d10_effect(ctx: Any, objects: str, calls: str) -> Effect:
+    source = SourceFile("states10.fx", EFFECT10.format(objects=objects, calls=calls))
+    return Effect(compile_effect(source), ctx)
+
+
+def test_d3d10_blend_state_with_its_write_mask(ctx: Any, target: Any) -> None:
+    objects = (
+        "BlendState Add { BlendEnable[0] = TRUE; SrcBlend = ONE; DestBlend = ONE; "
+        "RenderTargetWriteMask[0] = 0x0B; };"  # red, green, alpha
+    )
+    t = target(clear=DST)
+    draw(
+        d3d10_effect(ctx, objects, "SetBlendState(Add, float4(0, 0, 0, 0), 0xFFFFFFFF);"), FULL, SRC
+    )
+    # D3D10 blends alpha separately, with its own defaults (ONE, ZERO): alpha is SRC's.
+    colour = to8(np.clip(to8(SRC) / 255 + to8(DST) / 255, 0, 1))
+    expected = np.array([colour[0], colour[1], to8(DST)[2], to8(SRC)[3]])
+    np.testing.assert_allclose(t.read()[1, 1], expected, atol=BLEND_TOLERANCE)
+
+
+def test_d3d10_depth_stencil_state_defaults_to_less(ctx: Any, target: Any) -> None:
+    # Unlike D3D9's LessEqual, D3D10's default depth function rejects equal depth.
+    objects = "DepthStencilState DepthOn { DepthEnable = TRUE; };"
+    t = target()
+    draw(d3d10_effect(ctx, objects, "SetDepthStencilState(DepthOn, 0);"), FULL, RED, 0.5)
+    draw(d3d10_effect(ctx, objects, "SetDepthStencilState(DepthOn, 0);"), LEFT, GREEN, 0.5)
+    assert np.array_equal(t.read(), region(EVERYWHERE, RED, (0, 0, 0, 0)))
+
+
+def test_d3d10_stencil_reference_comes_from_the_set_call(ctx: Any, target: Any) -> None:
+    write = (
+        "DepthStencilState Mark { DepthEnable = FALSE; StencilEnable = TRUE; "
+        "FrontFaceStencilFunc = ALWAYS; FrontFaceStencilPass = REPLACE; };"
+    )
+    test = (
+        "DepthStencilState Test { DepthEnable = FALSE; StencilEnable = TRUE; "
+        "FrontFaceStencilFunc = EQUAL; };"
+    )
+    t = target()
+    draw(d3d10_effect(ctx, write, "SetDepthStencilState(Mark, 6);"), LEFT, RED)
+    draw(d3d10_effect(ctx, test, "SetDepthStencilState(Test, 6);"), FULL, GREEN)
+    assert np.array_equal(t.read(), region(LEFT_MASK, GREEN, RED) * LEFT_MASK[..., None])
+
+
+@pytest.mark.parametrize(
+    ("rasterizer", "drawn"),
+    [
+        ("CullMode = BACK;", "cw"),
+        ("CullMode = FRONT;", "ccw"),
+        ("CullMode = NONE;", "both"),
+        ("CullMode = BACK; FrontCounterClockwise = TRUE;", "ccw"),
+    ],
+)
+def test_d3d10_rasterizer_state_culls_by_its_front_face(
+    ctx: Any, target: Any, rasterizer: str, drawn: str
+) -> None:
+    objects = f"RasterizerState R {{ {rasterizer} }};"
+    effect = d3d10_effect(ctx, objects, "SetRasterizerState(R);")
+    t = target()
+    draw(effect, rectangle(-1, -1, 0, 1, clockwise=True), RED)
+    draw(effect, rectangle(0, -1, 1, 1, clockwise=False), GREEN)
+    left = to8(RED) if drawn in ("both", "cw") else np.zeros(4, int)
+    right = to8(GREEN) if drawn in ("both", "ccw") else np.zeros(4, int)
+    assert np.array_equal(t.read(), np.where(LEFT_MASK[..., None], left, right))

@@ -139,7 +139,7 @@ class EffectPass:
         self._vaos: dict[int, tuple[MeshData, Any]] = {}
         self._samplers: list[Any] = []
         self.warnings = DiagnosticSink()
-        self.states = st.resolve_pass_states(model, self.warnings)
+        self.states = st.resolve_pass_states(model, self.warnings, effect.model.state_objects)
 
     @property
     def program(self) -> Any:

@@ -12,11 +12,12 @@ reported by name rather than ignored silently. `apply_pass_states` sets a pass's
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
 from fxcompat.diagnostics import Code, DiagnosticSink, FxError
-from fxcompat.effect.model import Color, Pass, Reference, SamplerState
+from fxcompat.effect.model import Color, Pass, Reference, SamplerState, StateObject
 from fxcompat.glsl.interface import D3D_COMPARE_OPERATORS
 
 GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL = 0x0200, 0x0201, 0x0202, 0x0203
@@ -100,6 +101,7 @@ MODELLED = {
     "depthbias",
     "slopescaledepthbias",
     "scissortestenable",
+    "multisamplemask",
     "stencilenable",
     "stencilfunc",
     "stencilref",
@@ -154,15 +156,27 @@ class PassStates:
     stencil: Stencil | None = None
 
 
-def resolve_pass_states(p: Pass, sink: DiagnosticSink) -> PassStates:
+def resolve_pass_states(
+    p: Pass, sink: DiagnosticSink, objects: Mapping[str, StateObject] | None = None
+) -> PassStates:
     """PassStates for `p`; states not yet modelled are reported to `sink` as warnings.
 
     Values come typed from the effect model (bools, lower-case enum names); the builder has
-    already warned about unknown states, so only known ones are reported here.
+    already warned about unknown states, so only known ones are reported here. `objects` are
+    the effect's D3D10 state objects, which `SetBlendState(...)` and its kin name: each sets
+    the D3D9 states it stands for (`d3d10_object_states`), with D3D10's defaults for the
+    fields it leaves out.
     """
     values: dict[str, Any] = {}
     for state in p.states:
-        if state.name.lower() not in MODELLED:
+        kind = state.name.lower()
+        if kind in _OBJECT_KINDS and state.known:
+            reference = state.value
+            found = (
+                (objects or {}).get(reference.name) if isinstance(reference, Reference) else None
+            )
+            values.update(d3d10_object_states(kind, found, sink))
+        elif state.name.lower() not in MODELLED:
             if state.known:
                 message = f"render state {state.name!r} is not applied yet"
                 sink.warn(Code.UNSUPPORTED, message, state.span)
@@ -197,10 +211,121 @@ def resolve_pass_states(p: Pass, sink: DiagnosticSink) -> PassStates:
             for i in range(4)
         ),
         fill=str(values.get("fillmode", "solid")),
-        depth_bias=(slope, float(values.get("depthbias", 0.0)) * _DEPTH_UNITS),
+        depth_bias=(slope, _depth_bias_units(values)),
         scissor=_flag(values.get("scissortestenable", False)),
         stencil=_stencil(values) if _flag(values.get("stencilenable", False)) else None,
     )
+
+
+def _depth_bias_units(values: dict[str, Any]) -> float:
+    """GL polygon-offset units: D3D10's DepthBias counts them already, D3D9's is a depth."""
+    if "depthbias10" in values:
+        return float(values["depthbias10"])
+    return float(values.get("depthbias", 0.0)) * _DEPTH_UNITS
+
+
+# ---- D3D10 state objects -------------------------------------------------------------------
+
+_OBJECT_KINDS = {"blendstate", "depthstencilstate", "rasterizerstate"}
+# Each D3D10 field as the D3D9 state it is (indexed fields: "{i}" is the render target).
+_OBJECT_FIELDS = {
+    "blendenable0": "alphablendenable",
+    "srcblend": "srcblend",
+    "destblend": "destblend",
+    "blendop": "blendop",
+    "srcblendalpha": "srcblendalpha",
+    "destblendalpha": "destblendalpha",
+    "blendopalpha": "blendopalpha",
+    "rendertargetwritemask0": "colorwriteenable",
+    "rendertargetwritemask1": "colorwriteenable1",
+    "rendertargetwritemask2": "colorwriteenable2",
+    "rendertargetwritemask3": "colorwriteenable3",
+    "depthenable": "zenable",
+    "depthfunc": "zfunc",
+    "stencilenable": "stencilenable",
+    "stencilreadmask": "stencilmask",
+    "stencilwritemask": "stencilwritemask",
+    "frontfacestencilfunc": "stencilfunc",
+    "frontfacestencilfail": "stencilfail",
+    "frontfacestencildepthfail": "stencilzfail",
+    "frontfacestencilpass": "stencilpass",
+    "backfacestencilfunc": "ccw_stencilfunc",
+    "backfacestencilfail": "ccw_stencilfail",
+    "backfacestencildepthfail": "ccw_stencilzfail",
+    "backfacestencilpass": "ccw_stencilpass",
+    "fillmode": "fillmode",
+    "slopescaleddepthbias": "slopescaledepthbias",
+    "depthbias": "depthbias10",
+    "scissorenable": "scissortestenable",
+}
+# D3D10's defaults for the fields an object leaves out (they differ from D3D9's in places:
+# DepthFunc is Less, stencil masks are 8 bits, both stencil faces are separate).
+_OBJECT_DEFAULTS: dict[str, dict[str, Any]] = {
+    "blendstate": {"alphablendenable": False, "separatealphablendenable": True},
+    "depthstencilstate": {
+        "zenable": True,
+        "zwriteenable": True,
+        "zfunc": "less",
+        "stencilenable": False,
+        "stencilmask": 0xFF,
+        "stencilwritemask": 0xFF,
+        "twosidedstencilmode": True,
+    },
+    "rasterizerstate": {"fillmode": "solid", "cullmode": "ccw", "scissortestenable": False},
+}
+# Fields that change nothing here: defaults of a single-sampled, clipped, single-target draw.
+_NO_EFFECT = {
+    "depthclipenable": True,
+    "multisampleenable": None,
+    "antialiasedlineenable": False,
+    "alphatocoverageenable": False,
+    "depthbiasclamp": 0.0,
+}
+
+
+def d3d10_object_states(
+    kind: str, found: StateObject | None, sink: DiagnosticSink
+) -> dict[str, Any]:
+    """The D3D9 state values a D3D10 state object sets (NULL or unknown: its defaults)."""
+    values: dict[str, Any] = dict(_OBJECT_DEFAULTS[kind])
+    if found is None:
+        return values
+    fields = {f"{f.name.lower()}{'' if f.index is None else f.index}": f for f in found.fields}
+    for key, field in fields.items():
+        if key in _OBJECT_FIELDS:
+            values[_OBJECT_FIELDS[key]] = field.value
+        elif key == "depthwritemask":
+            values["zwriteenable"] = field.value == "all"
+        elif key not in ("cullmode", "frontcounterclockwise") and key not in _NO_EFFECT:
+            message = f"{found.kind} field {field.name!r} is not applied yet"
+            sink.warn(Code.UNSUPPORTED, message, field.span)
+    if kind == "rasterizerstate":
+        values["cullmode"] = _d3d10_cull(fields)
+    for name in ("srcblend", "destblend", "srcblendalpha", "destblendalpha"):
+        if name in values and values[name] in (
+            "src1color",
+            "invsrc1color",
+            "src1alpha",
+            "invsrc1alpha",
+        ):
+            sink.warn(
+                Code.UNSUPPORTED,
+                f"dual-source blend factor {values[name]!r} is not applied",
+                found.span,
+            )
+    return values
+
+
+def _d3d10_cull(fields: Mapping[str, Any]) -> str:
+    """D3D10 culls Front or Back faces, front being clockwise unless FrontCounterClockwise:
+    as D3D9's CullMode, which names the winding culled."""
+    cull = str(fields["cullmode"].value) if "cullmode" in fields else "back"
+    ccw_front = "frontcounterclockwise" in fields and fields["frontcounterclockwise"].value is True
+    if cull == "none":
+        return "none"
+    culled_is_front = cull == "front"
+    # The winding of the culled faces: front faces are CW (or CCW when ccw_front).
+    return "cw" if culled_is_front != ccw_front else "ccw"
 
 
 def _stencil(values: dict[str, Any]) -> Stencil:
