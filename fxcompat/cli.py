@@ -1,8 +1,9 @@
-"""The `fxcompat` command: `translate`, `inspect` and `render`.
+"""The `fxcompat` command: `translate`, `inspect`, `render` and `compare`.
 
 Every user mistake ends as an `FxError`, printed fxc-style (`file.fx(12,9): error X3004: ...`
 with the source line and a caret) on stderr with exit status 1; nothing is written then, and
 whatever is written appears whole (see `files.py`). Usage errors exit 2, as argparse does.
+`compare` exits 1 when the images differ, so its user errors exit 2 (`fxcompat.compare`).
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import numpy.typing as npt
 
+from fxcompat.compare import add_compare_arguments, run_compare
 from fxcompat.compiler import CompiledEffect, compile_effect
 from fxcompat.diagnostics import Code, FxError, Severity
 from fxcompat.effect.report import PassUse, describe, render_text
@@ -26,6 +28,7 @@ from fxcompat.files import write_bytes_atomically, write_text_atomically
 from fxcompat.glsl import PassGLSL, Translation
 
 if TYPE_CHECKING:  # imported when rendering: fxcompat.scene loads the GL runtime
+    from fxcompat.content.processors import ModelProcessorOptions
     from fxcompat.scene_file import Scene, Value
 
 STAGES = ("preprocess", "parse", "typed", "glsl")
@@ -69,10 +72,20 @@ def _parser() -> argparse.ArgumentParser:
     inspect.add_argument("--json", action="store_true", help="print it as JSON")
     inspect.set_defaults(handler=run_inspect)
 
+    compare = commands.add_parser(
+        "compare", help="compare two images (or two folders of them, with --html)"
+    )
+    add_compare_arguments(compare)
+    compare.set_defaults(handler=run_compare)
     render = commands.add_parser(
         "render", help="render an effect on a model, or a scene file, to a PNG or .npy file"
     )
-    _add_effect_arguments(render, "the .fx file, or a scene file (.toml, see docs/scenes.md)")
+    _add_effect_arguments(
+        render,
+        "the .fx file, or a scene file (.toml, see docs/scenes.md); default: XNA's "
+        "BasicEffect (effects/BasicEffect.fx)",
+        optional=True,
+    )
     render.add_argument(
         "--model",
         help="model file (OBJ, glTF/GLB, PLY, STL, OFF), 'sphere', 'torus', or 'quad' "
@@ -94,6 +107,15 @@ def _parser() -> argparse.ArgumentParser:
         type=Path,
         metavar="FILE.json",
         help='parameter values from a JSON object {"Name": value}; --set wins over it',
+    )
+    render.add_argument(
+        "--processor",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="an XNA ModelProcessor property for the model and textures, by its XNA name, as "
+        "MGCB's /processorParam: GenerateTangentFrames=true, ColorKeyColor=255,0,255,255, "
+        "RotationX=90, Scale=0.5, ... (repeatable)",
     )
     render.add_argument("--technique", help="technique name (default: the first)")
     render.add_argument("--size", metavar="WxH", help="output size (default 512x512)")
@@ -126,8 +148,10 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
-def _add_effect_arguments(parser: argparse.ArgumentParser, help: str = "the .fx file") -> None:
-    parser.add_argument("effect", type=Path, help=help)
+def _add_effect_arguments(
+    parser: argparse.ArgumentParser, help: str = "the .fx file", optional: bool = False
+) -> None:
+    parser.add_argument("effect", type=Path, help=help, nargs="?" if optional else None)
     parser.add_argument("-D", dest="defines", action="append", default=[], metavar="NAME[=VALUE]")
     parser.add_argument(
         "-I", dest="include_dirs", action="append", default=[], type=Path, metavar="DIR"
@@ -274,7 +298,9 @@ def run_render(args: argparse.Namespace) -> int:
     effect = bind_effect(scene, compiled, content)
     image = draw_scene(scene, effect, content, float32=fmt == "npy")
     timings["render"] = time.perf_counter() - mark
-    _print_warnings([w for w in effect.warnings if w not in compiled.warnings])
+    _print_warnings(
+        [*content.warnings, *(w for w in effect.warnings if w not in compiled.warnings)]
+    )
     mark = time.perf_counter()
     write_image(args.output, image, fmt)
     timings["write"] = time.perf_counter() - mark
@@ -297,6 +323,7 @@ def _print_warnings(diagnostics: Sequence[Any]) -> None:
 _SCENE_OPTIONS = {
     "model": "--model",
     "texture": "--texture",
+    "processor": "--processor",
     "set": "--set",
     "params": "--params",
     "technique": "--technique",
@@ -317,7 +344,7 @@ def is_scene_file(path: Path) -> bool:
 def _scene(args: argparse.Namespace) -> Scene:
     from fxcompat.scene_file import load_scene
 
-    if not is_scene_file(args.effect):
+    if args.effect is None or not is_scene_file(args.effect):
         return scene_from_options(args)
     given = [flag for dest, flag in _SCENE_OPTIONS.items() if getattr(args, dest)]
     if given:
@@ -330,10 +357,17 @@ def _scene(args: argparse.Namespace) -> Scene:
 
 
 def scene_from_options(args: argparse.Namespace) -> Scene:
-    """The `Scene` that `render FX --model M [options]` describes: one model at the origin,
-    the default camera (none for the quad: it is in clip space)."""
+    """The `Scene` that `render [FX] --model M [options]` describes: one model at the origin,
+    the default camera (none for the quad: it is in clip space); without FX, BasicEffect."""
     from fxcompat.runtime import CORNFLOWER_BLUE
-    from fxcompat.scene_file import Camera, Model, Scene, TextureFile, load_parameter_file
+    from fxcompat.scene_file import (
+        BASIC_EFFECT,
+        Camera,
+        Model,
+        Scene,
+        TextureFile,
+        load_parameter_file,
+    )
 
     if args.model is None:
         raise FxError.at(Code.OPTION, "render needs --model (a model file, sphere, torus or quad)")
@@ -343,7 +377,7 @@ def scene_from_options(args: argparse.Namespace) -> Scene:
     textures = [TextureFile(name, Path(path)) for name, path in map(_pair, args.texture)]
     r, g, b, a = parse_numbers(args.clear, "--clear", 4) if args.clear else CORNFLOWER_BLUE
     return Scene(
-        effect=args.effect,
+        effect=BASIC_EFFECT if args.effect is None else args.effect,
         models=(Model(source),),
         technique=args.technique,
         defines=_defines(args.defines),
@@ -356,7 +390,37 @@ def scene_from_options(args: argparse.Namespace) -> Scene:
         values=tuple(values),
         textures=tuple(textures),
         clear=(r, g, b, a),
+        processor=parse_processor_options(args.processor),
     )
+
+
+def parse_processor_options(items: Sequence[str]) -> ModelProcessorOptions:
+    """`--processor NAME=VALUE` items as ModelProcessor options; a later NAME wins."""
+    from fxcompat.content.processors import (
+        MODEL_PROCESSOR_PARAMETERS,
+        ModelProcessorOptions,
+        model_parameter,
+        parse_model_parameter,
+        suggest_parameter,
+    )
+
+    changes = {}
+    for item in items:
+        name, text = _pair(item)
+        try:
+            field, value = model_parameter(name, parse_model_parameter(name, text))
+        except KeyError:
+            close = suggest_parameter(name)
+            hint = f" (did you mean {close!r}?)" if close else ""
+            raise FxError.at(
+                Code.OPTION,
+                f"--processor: unknown ModelProcessor property {name!r}{hint}; the properties "
+                f"are {', '.join(MODEL_PROCESSOR_PARAMETERS)}",
+            ) from None
+        except ValueError as exc:
+            raise FxError.at(Code.OPTION, f"--processor {name} {exc}, not {text!r}") from None
+        changes[field] = value
+    return ModelProcessorOptions(**changes)
 
 
 def output_format(chosen: str | None, path: Path) -> str:

@@ -1,9 +1,12 @@
 """Drawing scenes: what `fxcompat render` draws, from a scene file or built from its options.
 
-`render_scene` compiles the scene's effect, loads the content and draws every model with every
-pass of the technique, setting the XNA transform parameters (World, WorldViewProjection, ...,
-by semantic or name) per model unless the scene gives them; the CLI runs the same steps one by
-one to time them. The `Scene` record and reading it from TOML are `fxcompat.scene_file`'s.
+`render_scene` compiles the scene's effect, loads the content through XNA's ModelProcessor
+options (`process_model`, `process_texture`) and draws every model with every pass of the
+technique, setting the XNA transform parameters (World, WorldViewProjection, ..., by semantic
+or name) per model unless the scene gives them; the CLI runs the same steps one by one to time
+them. A scene without an effect gets BasicEffect, whose technique is picked from
+TextureEnabled and VertexColorEnabled as XNA picks BasicEffect's shaders. The `Scene` record and
+reading it from TOML are `fxcompat.scene_file`'s.
 """
 
 from __future__ import annotations
@@ -18,16 +21,54 @@ import numpy as np
 import numpy.typing as npt
 
 from fxcompat.compiler import CompiledEffect, compile_effect
-from fxcompat.content import MeshData, TextureData, load_model, load_texture, torus, uv_sphere
+from fxcompat.content import (
+    MeshData,
+    TextureData,
+    load_model,
+    load_processed_texture,
+    process_model,
+    torus,
+    uv_sphere,
+)
 from fxcompat.content.primitives import clip_quad, y_up
-from fxcompat.diagnostics import Code, FxError
+from fxcompat.diagnostics import Code, Diagnostic, DiagnosticSink, FxError
 from fxcompat.runtime import Effect, RenderTarget, xna
 from fxcompat.runtime.states import restore_default_states
-from fxcompat.scene_file import Camera, Matrix, Scene, fit_value, load_scene
+from fxcompat.scene_file import BASIC_EFFECT, Camera, Matrix, Scene, fit_value, load_scene
 from fxcompat.source import Span
 from fxcompat.types import Texture
 
-__all__ = ["Content", "bind_effect", "draw_scene", "load_content", "load_scene", "render_scene"]
+__all__ = [
+    "BASIC_EFFECT",
+    "DEFAULT_LIGHTING",
+    "Content",
+    "basic_effect_technique",
+    "bind_effect",
+    "draw_scene",
+    "enable_default_lighting",
+    "load_content",
+    "load_scene",
+    "render_scene",
+]
+
+# BasicEffect.EnableDefaultLighting(): XNA's key, fill and back lights and ambient colour (also
+# the defaults of effects/BasicEffect.fx). Directions are the way the light travels.
+DEFAULT_LIGHTING: Mapping[str, Any] = {
+    "LightingEnabled": True,
+    "AmbientLightColor": (0.05333332, 0.09882354, 0.1819608),
+    "DirLight0Enabled": True,
+    "DirLight0Direction": (-0.5265408, -0.5735765, -0.6275069),
+    "DirLight0DiffuseColor": (1.0, 0.9607844, 0.8078432),
+    "DirLight0SpecularColor": (1.0, 0.9607844, 0.8078432),
+    "DirLight1Enabled": True,
+    "DirLight1Direction": (0.7198464, 0.3420201, 0.6040227),
+    "DirLight1DiffuseColor": (0.9647059, 0.7607844, 0.4078432),
+    "DirLight1SpecularColor": (0.0, 0.0, 0.0),
+    "DirLight2Enabled": True,
+    "DirLight2Direction": (0.4545195, -0.7660444, 0.4545195),
+    "DirLight2DiffuseColor": (0.3231373, 0.3607844, 0.3937255),
+    "DirLight2SpecularColor": (0.3231373, 0.3607844, 0.3937255),
+}
 
 # ---- drawing ----------------------------------------------------------------------------------
 
@@ -35,9 +76,11 @@ __all__ = ["Content", "bind_effect", "draw_scene", "load_content", "load_scene",
 @dataclass(frozen=True, slots=True)
 class Content:
     # The meshes, one per scene model (a file named twice is loaded once), and the loaded
-    # textures by parameter name.
+    # textures by parameter name, both processed with the scene's processor options; warnings:
+    # what processing reported (tangent frames that fell back, with GenerateTangentFrames).
     meshes: tuple[MeshData, ...]
     textures: Mapping[str, TextureData]
+    warnings: tuple[Diagnostic, ...] = ()
 
 
 @contextmanager
@@ -63,18 +106,23 @@ def compile_scene(scene: Scene, half_pixel_offset: bool = False) -> CompiledEffe
 
 
 def load_content(scene: Scene) -> Content:
-    """Load every model and texture the scene names (FxError located at the naming key)."""
+    """Load every model and texture the scene names, the models through `process_model` and
+    the textures through `process_texture` with `scene.processor` (its texture options, as
+    XNA's ModelProcessor hands them to a model's textures); FxError located at the naming key.
+    """
+    sink = DiagnosticSink()
     cache: dict[str | Path, MeshData] = {}
     for model in scene.models:
         if model.source not in cache:
             with located(model.span):
-                cache[model.source] = _mesh(model.source)
+                cache[model.source] = process_model(_mesh(model.source), scene.processor, sink=sink)
     meshes = tuple(cache[m.source] for m in scene.models)
     textures = {}
+    texture_options = scene.processor.texture_options()
     for texture in scene.textures:
         with located(texture.span):
-            textures[texture.name] = load_texture(texture.path)
-    return Content(meshes, textures)
+            textures[texture.name] = load_processed_texture(texture.path, texture_options)
+    return Content(meshes, textures, tuple(sink.items))
 
 
 def _mesh(source: str | Path) -> MeshData:
@@ -110,7 +158,41 @@ def bind_effect(
         with located(value.span):
             parameter = effect.parameters[value.name]
             parameter.set_value(fit_value(parameter, value.numbers))
+    if _is_basic_effect(scene.effect):
+        _configure_basic_effect(scene, effect)
     return effect
+
+
+def _is_basic_effect(path: Path) -> bool:
+    return path.resolve() == BASIC_EFFECT
+
+
+def _configure_basic_effect(scene: Scene, effect: Effect) -> None:
+    """What XNA's content pipeline does for a BasicEffect material: a texture given enables
+    texturing (unless TextureEnabled is given); then, unless the scene names a technique,
+    the technique is the one for TextureEnabled and VertexColorEnabled."""
+    given = {v.name for v in scene.values}
+    if any(t.name == "Texture" for t in scene.textures) and "TextureEnabled" not in given:
+        effect.parameters["TextureEnabled"].set_value(True)
+    if scene.technique is None:
+        effect.current_technique = effect.techniques[basic_effect_technique(effect)]
+
+
+def basic_effect_technique(effect: Effect) -> str:
+    """The technique of effects/BasicEffect.fx for its TextureEnabled and VertexColorEnabled
+    values: "BasicEffect", plus "Texture" and / or "VertexColor" (each reads only the vertex
+    channels it needs), as XNA's BasicEffect picks a shader from those properties."""
+    texture = bool(effect.parameters["TextureEnabled"].value)
+    color = bool(effect.parameters["VertexColorEnabled"].value)
+    return "BasicEffect" + ("Texture" if texture else "") + ("VertexColor" if color else "")
+
+
+def enable_default_lighting(effect: Effect) -> None:
+    """XNA's `BasicEffect.EnableDefaultLighting()`: lighting on, with the key, fill and back
+    lights and the ambient colour of `DEFAULT_LIGHTING`, on an effect with BasicEffect's
+    parameters (effects/BasicEffect.fx starts that way; this puts it back)."""
+    for name, value in DEFAULT_LIGHTING.items():
+        effect.parameters[name].set_value(value)
 
 
 def draw_scene(

@@ -1,8 +1,9 @@
 """Scene files: the `Scene` record and reading it from TOML (and parameter values from JSON).
 
-A `Scene` is an effect (technique, defines, include directories), the output (size, format,
-clear colour, alpha), a camera (or none: the models are then in clip space), models with world
-transforms, parameter values and texture files. `load_scene` reads one from TOML and checks
+A `Scene` is an effect (technique, defines, include directories; BasicEffect when none is
+named), the output (size, format, clear colour, alpha), a camera (or none: the models are then
+in clip space), models with world transforms, parameter values, texture files and XNA's
+ModelProcessor options for its content. `load_scene` reads one from TOML and checks
 every key and value, so each mistake is an `FxError` located in the scene file (the line and
 column of the key, or where `tomllib` stopped), never a silent default; `load_parameter_file`
 reads `--params` JSON the same way. Drawing a scene is `fxcompat.scene`'s. The format itself is
@@ -24,6 +25,12 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
+from fxcompat.content.processors import (
+    MODEL_PROCESSOR_PARAMETERS,
+    ModelProcessorOptions,
+    model_parameter,
+    suggest_parameter,
+)
 from fxcompat.diagnostics import Code, FxError
 from fxcompat.effect import value_shape
 from fxcompat.runtime import CORNFLOWER_BLUE, EffectParameter, xna
@@ -39,6 +46,8 @@ BUILTIN_MODELS = ("sphere", "torus", "quad")
 FORMATS = ("png", "npy")
 MAX_SIDE = 16384
 DEFAULT_EYE: Vec3 = (0.0, 0.0, 3.0)
+# The effect of a scene that names none: XNA's DefaultEffect, fxcompat's own BasicEffect.
+BASIC_EFFECT = Path(__file__).resolve().parent.parent / "effects" / "BasicEffect.fx"
 
 # ---- the scene --------------------------------------------------------------------------------
 
@@ -93,7 +102,8 @@ class TextureFile:
 class Scene:
     # Everything one render needs. format None: chosen from the output file's suffix; camera
     # None: World, View and Projection start at identity, so positions are clip space (what
-    # the quad model wants); spans: where the top-level keys are ("effect", "technique").
+    # the quad model wants); processor: how models and textures are processed (XNA's
+    # ModelProcessor options); spans: where the top-level keys are ("effect", "technique").
     effect: Path
     models: tuple[Model, ...]
     technique: str | None = None
@@ -107,6 +117,7 @@ class Scene:
     camera: Camera | None = field(default_factory=Camera)
     values: tuple[Value, ...] = ()
     textures: tuple[TextureFile, ...] = ()
+    processor: ModelProcessorOptions = field(default_factory=ModelProcessorOptions)
     spans: Mapping[str, Span] = field(default_factory=dict)
 
 
@@ -130,7 +141,8 @@ def compose_world(
 
 # The keys each table allows, in the order messages list them.
 _TOP_KEYS = tuple(
-    "effect technique defines include_dirs output camera model parameters textures".split()
+    "effect technique defines include_dirs output camera model parameters textures "
+    "processor".split()
 )
 _OUTPUT_KEYS = ("size", "format", "clear", "keep_alpha", "samples")
 SAMPLE_COUNTS = (0, 1, 2, 4, 8, 16)  # multisampling: 0 or 1 is none
@@ -203,13 +215,14 @@ class _SceneReader:
 
     def scene(self, data: dict[str, Any]) -> Scene:
         self.table(data, (), _TOP_KEYS)
-        if "effect" not in data:
-            raise self.error((), "the scene has no 'effect': add one, e.g. effect = \"lab.fx\"")
         models = self.models(data.get("model"))
         all_quads = all(m.source == "quad" for m in models)
         no_camera = None if all_quads else Camera()
+        effect = BASIC_EFFECT  # XNA's DefaultEffect: a model that names no effect gets BasicEffect
+        if "effect" in data:
+            effect = self.file(data["effect"], ("effect",), Code.INCLUDE_NOT_FOUND)
         return Scene(
-            effect=self.file(data["effect"], ("effect",), Code.INCLUDE_NOT_FOUND),
+            effect=effect,
             models=models,
             technique=self.string(data["technique"], ("technique",))
             if "technique" in data
@@ -219,6 +232,7 @@ class _SceneReader:
             camera=self.camera(data["camera"]) if "camera" in data else no_camera,
             values=self.values(data.get("parameters", {})),
             textures=self.textures(data.get("textures", {})),
+            processor=self.processor(data.get("processor", {})),
             spans={key: self.span((key,)) for key in ("effect", "technique") if key in data},
             **self.output(data.get("output", {})),
         )
@@ -356,6 +370,27 @@ class _SceneReader:
             for name, raw in self.mapping(value, ("textures",)).items()
         )
 
+    def processor(self, value: Any) -> ModelProcessorOptions:
+        """[processor]: XNA's ModelProcessor properties by their XNA names."""
+        path: Key = ("processor",)
+        if not isinstance(value, dict):
+            raise self.error(
+                path,
+                f"[processor] must be a table of XNA ModelProcessor properties, "
+                f"e.g. GenerateTangentFrames = true, not {_show(value)}",
+            )
+        changes = {}
+        for name, raw in value.items():
+            where = (*path, name)
+            try:
+                field_name, checked = model_parameter(name, raw)
+            except KeyError:
+                raise self.error(where, _unknown_processor_key(name)) from None
+            except ValueError as exc:
+                raise self.error(where, f"{_label(where)} {exc}, not {_show(raw)}") from None
+            changes[field_name] = checked
+        return ModelProcessorOptions(**changes)
+
     def defines(self, value: Any) -> dict[str, str]:
         defines = {}
         for name, raw in self.mapping(value, ("defines",)).items():
@@ -467,6 +502,16 @@ def _unknown_key(key: str, path: Key, allowed: Sequence[str]) -> str:
     close = difflib.get_close_matches(key, allowed, n=1)
     hint = f" (did you mean {close[0]!r}?)" if close else ""
     return f"unknown key {key!r} {where}{hint}; the keys allowed there are {', '.join(allowed)}"
+
+
+def _unknown_processor_key(key: str) -> str:
+    close = suggest_parameter(key)
+    hint = f" (did you mean {close!r}?)" if close else ""
+    names = ", ".join(MODEL_PROCESSOR_PARAMETERS)
+    return (
+        f"unknown key {key!r} in [processor]{hint}; its keys are XNA's ModelProcessor property "
+        f"names: {names}"
+    )
 
 
 def _show(value: Any) -> str:

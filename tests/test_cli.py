@@ -310,3 +310,73 @@ def test_render_an_effect_needs_a_model(tmp_path: Path, values_fx: Path) -> None
     result = run("render", values_fx, "-o", tmp_path / "out.png")
     assert result.returncode == 1
     assert "render needs --model" in result.stderr
+
+
+def test_render_without_an_effect_draws_basic_effect(tmp_path: Path) -> None:
+    out = tmp_path / "basic.png"
+    result = run("render", "--model", "sphere", "--size", "24x24", "-o", out)
+    assert result.returncode == 0, result.stderr
+    image = np.asarray(Image.open(out))
+    assert tuple(image[0, 0, :3]) == (100, 149, 237)
+    assert image[12, 12, :3].min() > 150  # the sphere, lit by EnableDefaultLighting's rig
+
+
+def test_processor_options_change_the_model(tmp_path: Path, values_fx: Path) -> None:
+    # The quad's positions are clip space here (the VS uses them as they are): Scale = 0.5
+    # leaves the outer quarter of the target clear.
+    image = render_npy(values_fx, tmp_path / "half.npy", "--processor", "Scale=0.5")
+    np.testing.assert_allclose(image[0, 0], [0.392, 0.584, 0.929, 1.0], atol=1e-3)
+    np.testing.assert_allclose(image[SIDE // 2, SIDE // 2, :2], [0.5 + 1 / SIDE] * 2, atol=1e-5)
+    swapped = render_npy(
+        values_fx,
+        tmp_path / "swapped.npy",
+        *("--processor", "SwapWindingOrder=True", "--processor", "Scale=0.5"),
+    )
+    np.testing.assert_allclose(swapped[SIDE // 2, SIDE // 2], [0.392, 0.584, 0.929, 1.0], atol=1e-3)
+
+
+@pytest.mark.parametrize(
+    ("item", "phrase"),
+    [
+        ("Scael=2", "--processor: unknown ModelProcessor property 'Scael' (did you mean 'Scale'?)"),
+        ("generate_tangent_frames=true", "(did you mean 'GenerateTangentFrames'?)"),
+        ("Scale=big", "--processor Scale must be a finite number other than 0, not 'big'"),
+        ("ColorKeyColor=255,0,255", "must be [r, g, b, a], four whole numbers from 0 to 255"),
+        ("GenerateMipmaps=yes", "--processor GenerateMipmaps must be true or false, not 'yes'"),
+        ("Scale", "expected NAME=VALUE, got 'Scale'"),
+    ],
+)
+def test_a_wrong_processor_option_is_one_line_and_nothing_is_written(
+    tmp_path: Path, values_fx: Path, item: str, phrase: str
+) -> None:
+    out = tmp_path / "out.png"
+    result = run("render", values_fx, "--model", "quad", "--processor", item, "-o", out)
+    assert result.returncode == 1
+    assert phrase in result.stderr and "Traceback" not in result.stderr
+    assert not out.exists()
+
+
+def test_processor_options_cannot_be_given_with_a_scene(tmp_path: Path, values_fx: Path) -> None:
+    (tmp_path / "lab.toml").write_text('effect = "values.fx"\n[[model]]\npath = "quad"\n')
+    result = run("render", "lab.toml", "--processor", "Scale=2", "-o", "x.png", cwd=tmp_path)
+    assert result.returncode == 1
+    assert "--processor cannot be used with a scene file" in result.stderr
+
+
+def test_compare_is_a_subcommand_with_its_exit_codes(tmp_path: Path) -> None:
+    from PIL import Image
+
+    from fxcompat.cli import main
+
+    black = np.zeros((4, 4, 4), np.uint8)
+    black[..., 3] = 255
+    grey = black.copy()
+    grey[1, 2, :3] = 40  # one pixel 40/255 off
+    for name, pixels in (("a.png", black), ("b.png", grey)):
+        Image.fromarray(pixels, "RGBA").save(tmp_path / name)
+    a, b = str(tmp_path / "a.png"), str(tmp_path / "b.png")
+    assert main(["compare", a, a]) == 0
+    assert main(["compare", a, b, "--diff", str(tmp_path / "diff.png")]) == 1
+    assert (tmp_path / "diff.png").is_file()
+    assert main(["compare", a, b, "--tolerance", "41"]) == 0
+    assert main(["compare", a, str(tmp_path / "missing.png")]) == 2

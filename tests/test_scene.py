@@ -12,10 +12,11 @@ import pytest
 from PIL import Image
 
 from fxcompat.cli import main
+from fxcompat.content import ModelProcessorOptions
 from fxcompat.diagnostics import FxError
-from fxcompat.runtime import xna
-from fxcompat.scene import render_scene, transform_values
-from fxcompat.scene_file import compose_world, load_scene, numeric_value
+from fxcompat.runtime import CORNFLOWER_BLUE, xna
+from fxcompat.scene import load_content, render_scene, transform_values
+from fxcompat.scene_file import BASIC_EFFECT, compose_world, load_scene, numeric_value
 from tests.conftest import ROOT
 
 SIDE = 32
@@ -275,7 +276,35 @@ LOAD_ERRORS = [
     (GOOD_HEAD + '[output]\nformat = "jpg"\n' + QUAD, 3, 1, "must be 'png' or 'npy', not \"jpg\""),
     (GOOD_HEAD + "[output]\nkeep_alpha = 1\n" + QUAD, 3, 1, "must be true or false, not 1"),
     (GOOD_HEAD + "[output]\nclear = [1, 1, 1]\n" + QUAD, 3, 1, "must be a list of 4 numbers"),
-    (QUAD, 1, 1, "the scene has no 'effect'"),
+    (
+        GOOD_HEAD + QUAD + "[processor]\ngenerate_tangent_frames = true\n",
+        5,
+        1,
+        "unknown key 'generate_tangent_frames' in [processor] (did you mean "
+        "'GenerateTangentFrames'",
+    ),
+    (
+        GOOD_HEAD + QUAD + '[processor]\n"Premultiply Vertex" = false\n',
+        5,
+        1,
+        "(did you mean 'PremultiplyVertexColors'?)",
+    ),
+    (
+        GOOD_HEAD + QUAD + "[processor]\nColorKeyColor = [255, 0, 255]\n",
+        5,
+        1,
+        "[processor] ColorKeyColor must be [r, g, b, a], four whole numbers from 0 to 255, not "
+        "[255, 0, 255]",
+    ),
+    (GOOD_HEAD + QUAD + "[processor]\nScale = 0\n", 5, 1, "Scale must be a finite number other"),
+    (
+        GOOD_HEAD + QUAD + "[processor]\nSwapWindingOrder = 1\n",
+        5,
+        1,
+        "must be true or false, not 1",
+    ),
+    (GOOD_HEAD + QUAD + '[processor]\nTextureFormat = "DxtCompressed"\n', 5, 1, "not DXT-compress"),
+    (GOOD_HEAD + "processor = 3\n" + QUAD, 2, 1, "must be a table of XNA ModelProcessor"),
     (GOOD_HEAD, 1, 1, "the scene has no model"),
     ('effect = "gone.fx"\n' + QUAD, 1, 1, "'effect': no such file"),
     (GOOD_HEAD + '[[model]]\npath = "gone.obj"\n', 3, 1, "[[model]] #1 path: no such file"),
@@ -317,6 +346,21 @@ def test_an_unknown_key_lists_the_keys_allowed_and_shows_the_line(lab: Path) -> 
     assert (source.strip(), caret.strip()) == ("alpha = true", "^~~~~")
 
 
+def test_an_unknown_processor_key_lists_xnas_property_names(lab: Path) -> None:
+    scene = write(lab, GOOD_HEAD + QUAD + "[processor]\nScael = 2\n")
+    with pytest.raises(FxError) as raised:
+        load_scene(scene)
+    first, source, caret = str(raised.value).splitlines()
+    assert first.endswith(
+        "unknown key 'Scael' in [processor] (did you mean 'Scale'?); its keys are XNA's "
+        "ModelProcessor property names: ColorKeyColor, ColorKeyEnabled, DefaultEffect, "
+        "GenerateMipmaps, GenerateTangentFrames, PremultiplyTextureAlpha, "
+        "PremultiplyVertexColors, ResizeTexturesToPowerOfTwo, RotationX, RotationY, RotationZ, "
+        "Scale, SwapWindingOrder, TextureFormat, GenerateNormals"
+    )
+    assert (source.strip(), caret.strip()) == ("Scael = 2", "^~~~~")
+
+
 # (scene text, line, a phrase): errors only the effect or the content can reveal, from
 # `render`, which then writes nothing.
 RENDER_ERRORS = [
@@ -329,6 +373,11 @@ RENDER_ERRORS = [
     (QUAD + '[textures]\nOffset = "textures/brick_color.png"\n', 4, "not a texture"),
     ('technique = "Hide"\n' + QUAD, 1, "the effect has no technique 'Hide' (it has: Show)"),
     ('[[model]]\npath = "broken.obj"\n', 2, "cannot load model"),
+    (
+        '[[model]]\npath = "no_uvs.obj"\n[processor]\nGenerateTangentFrames = true\n',
+        2,
+        "GenerateTangentFrames is on, but mesh 'no_uvs.obj' has no texture coordinates",
+    ),
     (QUAD + '[textures]\nOffset = "broken.png"\n', 4, "cannot load texture"),
 ]
 
@@ -338,6 +387,7 @@ def test_render_reports_effect_and_content_mistakes_at_the_scene_line(
     ctx: Any, lab: Path, capsys: pytest.CaptureFixture[str], text: str, line: int, phrase: str
 ) -> None:
     (lab / "broken.obj").write_text("f 1 2 3\n")
+    (lab / "no_uvs.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
     (lab / "broken.png").write_text("not an image")
     scene = write(lab, GOOD_HEAD + text)
     out = lab / "out.png"
@@ -398,3 +448,103 @@ def test_msaa_must_be_a_sample_count(lab: Path) -> None:
     scene = write(lab, GOOD_HEAD + QUAD + "[output]\nsamples = 3\n")
     with pytest.raises(FxError, match=r"\[output\] samples must be one of 0, 1, 2, 4, 8, 16"):
         load_scene(scene)
+
+
+# ---- processor options and the default effect -------------------------------------------------
+
+
+def test_processor_options_are_read_by_their_xna_names(lab: Path) -> None:
+    text = (
+        GOOD_HEAD
+        + QUAD
+        + (
+            "[processor]\nColorKeyColor = [0, 0, 0, 255]\nGenerateTangentFrames = true\n"
+            "RotationX = 90\nScale = 0.5\nSwapWindingOrder = false\n"
+        )
+    )
+    options = load_scene(write(lab, text)).processor
+    assert options.color_key_color == (0, 0, 0, 255) and options.generate_tangent_frames
+    assert (options.rotation_x, options.scale, options.swap_winding_order) == (90.0, 0.5, False)
+    assert load_scene(write(lab, GOOD_HEAD + QUAD)).processor == ModelProcessorOptions()
+
+
+def test_the_processor_scales_and_turns_the_model(ctx: Any, lab: Path) -> None:
+    # Scale 0.5 on the clip-space quad: it covers the middle half, its UVs stretched over it.
+    text = uv_scene(QUAD, "[processor]\nScale = 0.5\n")
+    image = render_scene(load_scene(write(lab, text)), ctx=ctx)
+    quarter = SIDE // 4
+    np.testing.assert_allclose(
+        image[quarter:-quarter, quarter:-quarter, :2], pixel_centres(SIDE // 2), atol=1e-5
+    )
+    np.testing.assert_allclose(
+        image[:quarter, :, :3], np.broadcast_to(CORNFLOWER_BLUE[:3], (quarter, SIDE, 3))
+    )
+    # RotationZ = 90 as well: XNA's CreateRotationZ takes (x, y) to (-y, x), so the pixel at
+    # clip (x, y) shows the corner at (y, -x): u = (y + 1) / 2 = 1 - v_pixel, v = u_pixel.
+    text = uv_scene(QUAD, "[processor]\nScale = 0.5\nRotationZ = 90\n")
+    turned = render_scene(load_scene(write(lab, text)), ctx=ctx)
+    centres = pixel_centres(SIDE // 2)
+    expected = np.stack([1 - centres[..., 1], centres[..., 0]], axis=-1)
+    np.testing.assert_allclose(turned[quarter:-quarter, quarter:-quarter, :2], expected, atol=1e-5)
+
+
+def test_scene_textures_go_through_the_texture_processor(lab: Path) -> None:
+    pixels = np.array([[[255, 0, 255, 255], [200, 100, 50, 128], [9, 9, 9, 255]]], np.uint8)
+    Image.fromarray(pixels, "RGBA").save(lab / "keyed.png")
+    head = GOOD_HEAD + QUAD + '[textures]\nMap = "keyed.png"\n'
+    content = load_content(load_scene(write(lab, head)))
+    levels = content.textures["Map"].levels
+    assert levels[0].tolist() == [[[0, 0, 0, 0], [100, 50, 25, 128], [9, 9, 9, 255]]]
+    assert len(levels) == 2  # the ModelProcessor's GenerateMipmaps = true
+    off = "[processor]\nColorKeyEnabled = false\nPremultiplyTextureAlpha = false\n"
+    off += "GenerateMipmaps = false\nResizeTexturesToPowerOfTwo = true\n"
+    plain = load_content(load_scene(write(lab, head + off))).textures["Map"].levels
+    assert len(plain) == 1 and plain[0].shape == (1, 4, 4)
+    assert plain[0][0, 0].tolist() == [255, 0, 255, 255]
+
+
+def test_a_scene_without_an_effect_draws_basic_effect(ctx: Any, lab: Path) -> None:
+    scene = load_scene(
+        write(lab, f'[output]\nsize = [{SIDE}, {SIDE}]\n[[model]]\npath = "sphere"\n')
+    )
+    assert scene.effect == BASIC_EFFECT
+    image = render_scene(scene, ctx=ctx)
+    middle, corner = image[SIDE // 2, SIDE // 2, :3].astype(int), image[0, 0, :3].astype(int)
+    assert tuple(corner) == (100, 149, 237)
+    assert middle.min() > 150  # lit white by the default lighting rig
+
+
+def test_basic_effect_picks_its_technique_from_the_texture_and_colour_switches(
+    ctx: Any, lab: Path
+) -> None:
+    from fxcompat.scene import bind_effect, compile_scene
+
+    base = '[[model]]\npath = "sphere"\n'
+    cases = [
+        ("", "BasicEffect"),
+        ('[textures]\nTexture = "textures/brick_color.png"\n', "BasicEffectTexture"),
+        (
+            '[textures]\nTexture = "textures/brick_color.png"\n'
+            "[parameters]\nTextureEnabled = false\n",
+            "BasicEffect",
+        ),
+        ("[parameters]\nVertexColorEnabled = true\n", "BasicEffectVertexColor"),
+        (
+            "[parameters]\nVertexColorEnabled = true\nTextureEnabled = true\n",
+            "BasicEffectTextureVertexColor",
+        ),
+        ('technique = "BasicEffectVertexColor"\n', "BasicEffectVertexColor"),
+    ]
+    for extra, technique in cases:
+        top, _, rest = extra.partition("[")
+        scene = load_scene(write(lab, top + base + ("[" + rest if rest else "")))
+        effect = bind_effect(scene, compile_scene(scene), load_content(scene), ctx)
+        assert effect.current_technique.name == technique, extra
+
+
+def test_the_documented_processor_table_loads(lab: Path) -> None:
+    docs = (ROOT / "docs" / "scenes.md").read_text()
+    example = re.search(r"```toml\n(\[processor\]\n.*?)```", docs, re.S)
+    assert example is not None
+    options = load_scene(write(lab, GOOD_HEAD + QUAD + example.group(1))).processor
+    assert options.generate_tangent_frames and options.rotation_x == 90 and options.scale == 0.5

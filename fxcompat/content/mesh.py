@@ -132,6 +132,9 @@ class _Part:
 def load_model(path: str | PathLike[str]) -> MeshData:
     """Load a model file (OBJ, glTF/GLB, PLY, STL, OFF, ...) into one XNA-convention `MeshData`.
 
+    DirectX `.x` text files are read by `fxcompat.content.xfile.load_x` (its mesh is returned,
+    its materials and warnings are not); everything else as follows.
+
     The file is read with `trimesh.load_scene(path, process=False, maintain_order=True)`, so
     vertices are neither merged nor split nor reordered beyond what the format needs. Every mesh
     instance of the scene is moved to its node transform and the instances are concatenated
@@ -164,6 +167,10 @@ def load_model(path: str | PathLike[str]) -> MeshData:
     shown = str(path)
     if not file.is_file():
         raise FxError.at(Code.CONTENT, f"cannot load model {shown!r}: no such file")
+    if file.suffix.lower() == ".x":
+        from fxcompat.content.xfile import load_x  # imported here: xfile imports this module
+
+        return load_x(path).mesh
     parts = _load_parts(file, shown)
     if not parts or sum(len(p.faces) for p in parts) == 0:
         raise FxError.at(Code.CONTENT, f"cannot load model {shown!r}: it contains no triangles")

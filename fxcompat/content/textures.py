@@ -3,12 +3,14 @@
 This module owns the pixel side of the content pipeline, in D3D orientation: row 0 of every
 level is the top row of the image, which is where D3D texture coordinate v = 0 lies, so a
 texture is uploaded top row first and sampled with D3D UVs unchanged. It implements the
-lecture's texture-processor settings that need pixels (Generate Mipmap) and the lecture's
-normal map from a height map ("b_u, b_v from neighbour differences").
+lecture's texture-processor settings that need pixels (Color Key, Premultiply, Resize to power
+of two, Generate Mipmap; `fxcompat.content.processors.process_texture` chains them) and the
+lecture's normal map from a height map ("b_u, b_v from neighbour differences").
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from os import PathLike
 from pathlib import Path
@@ -128,13 +130,23 @@ def load_texture(path: str | PathLike[str], *, generate_mipmaps: bool = True) ->
     Raises:
         FxError: (code E0101) if the file is missing or is not a readable image.
     """
+    rgba = load_image(path)
+    levels = _mip_chain(rgba, "2D") if generate_mipmaps else (rgba,)
+    return TextureData(levels=levels, name=Path(path).name)
+
+
+def load_image(path: str | PathLike[str]) -> U8:
+    """The pixels of an image file as (h, w, 4) uint8 RGBA, row 0 the top row, converted as
+    `load_texture` converts them, before any processing.
+
+    Raises:
+        FxError: (code E0101) if the file is missing or is not a readable image.
+    """
     file = Path(path)
     shown = str(path)
     if not file.is_file():
         raise FxError.at(Code.TEXTURE, f"cannot load texture {shown!r}: no such file")
-    rgba = _read_rgba(file, shown)
-    levels = _mip_chain(rgba, "2D") if generate_mipmaps else (rgba,)
-    return TextureData(levels=levels, name=file.name)
+    return _read_rgba(file, shown)
 
 
 def _read_rgba(file: Path, shown: str) -> U8:
@@ -225,6 +237,130 @@ def _box_taps(size: int) -> tuple[NDArray[np.int64], F64]:
     overlap = np.minimum(first + 1, start + scale) - np.maximum(first, start)
     weight: F64 = np.clip(overlap, 0.0, None) / scale
     return np.minimum(first, size - 1), weight
+
+
+# --- colour key, premultiplied alpha, power-of-two resize ----------------------------------------
+#
+# These work on texel values as float64 on the 0..255 scale and do not round, so a chain of them
+# rounds once, at the end (`texels`); only the colour key, an exact comparison, works on bytes.
+
+
+def apply_color_key(rgba: ArrayLike, key: Sequence[int] = (255, 0, 255, 255)) -> U8:
+    """`rgba` with every texel equal to `key` in all four channels replaced by transparent black.
+
+    The comparison is exact and includes alpha, as XNA's ColorKeyColor is a whole `Color`:
+    with the default key (255, 0, 255, 255), magenta that is not fully opaque stays.
+
+    Args:
+        rgba: (..., 4) uint8 texels.
+        key: the RGBA colour (four integers 0..255) to replace; XNA's default is Magenta.
+
+    Returns:
+        A uint8 copy of `rgba`, keyed texels (0, 0, 0, 0).
+
+    >>> apply_color_key(np.array([[255, 0, 255, 255], [255, 0, 255, 254]], np.uint8)).tolist()
+    [[0, 0, 0, 0], [255, 0, 255, 254]]
+    """
+    texels_in = np.asarray(rgba)
+    if texels_in.dtype != np.uint8 or texels_in.shape[-1:] != (4,):
+        raise ValueError(f"rgba must be (..., 4) uint8, got {texels_in.shape} {texels_in.dtype}")
+    keyed = np.all(texels_in == np.asarray(key, dtype=np.uint8), axis=-1)
+    result: U8 = np.where(keyed[..., None], np.uint8(0), texels_in)
+    return result
+
+
+def premultiply_alpha(rgba: ArrayLike) -> F64:
+    """Colour channels multiplied by alpha: (r a / 255, g a / 255, b a / 255, a), in float64.
+
+    Returned unrounded on the 0..255 scale. Rounded to bytes (`texels`) from 8-bit input, no
+    value ever lies halfway between two bytes (c a / 255 = k + 1/2 would need 2 c a = 255 (2k + 1),
+    even = odd), so round-to-nearest has no ties to break.
+
+    Args:
+        rgba: (..., 4) texels on the 0..255 scale (uint8 or float).
+
+    Returns:
+        (..., 4) float64.
+    """
+    values = _texel_values(rgba)
+    alpha = values[..., 3:]
+    result: F64 = np.concatenate([values[..., :3] * alpha / 255.0, alpha], axis=-1)
+    return result
+
+
+def next_power_of_two(n: int) -> int:
+    """The smallest power of two that is at least `n` (n >= 1).
+
+    >>> [next_power_of_two(n) for n in (1, 2, 3, 300, 512)]
+    [1, 2, 4, 512, 512]
+    """
+    if n < 1:
+        raise ValueError(f"a texture side must be at least 1, got {n}")
+    return 1 << (n - 1).bit_length()
+
+
+def resize_to_power_of_two(rgba: ArrayLike) -> F64:
+    """A 2D image resized so that width and height are each the next power of two.
+
+    Sides that are already powers of two are left exactly as they are. Other sides only grow
+    (300 becomes 512), so this is magnification, done by **bilinear interpolation** between
+    texel centres, one axis after the other (columns, then rows), in float64: output texel j
+    of n_out samples the input at x = (j + 1/2) n_in / n_out - 1/2, clamped to [0, n_in - 1],
+    as (1 - t) in[floor(x)] + t in[floor(x) + 1] with t = x - floor(x). The corners keep
+    their values and the image is not shifted by half a texel. This is Pillow's (and most
+    tools') BILINEAR for magnification; XNA's processor resamples with D3DX's filter, whose
+    exact weights it does not document.
+
+    Args:
+        rgba: (h, w, 4) texels on the 0..255 scale (uint8 or float).
+
+    Returns:
+        (next_power_of_two(h), next_power_of_two(w), 4) float64, unrounded.
+
+    >>> resize_to_power_of_two(np.array([[[0.0] * 4, [90.0] * 4, [180.0] * 4]]))[0, :, 0].tolist()
+    [0.0, 56.25, 123.75, 180.0]
+    """
+    values = _texel_values(rgba)
+    if values.ndim != 3:
+        raise ValueError(f"resize_to_power_of_two takes a 2D (h, w, 4) image, got {values.shape}")
+    for axis in (1, 0):
+        values = _resample_axis(values, axis, next_power_of_two(values.shape[axis]))
+    return values
+
+
+def _resample_axis(values: F64, axis: int, size: int) -> F64:
+    """Linear interpolation of `values` along `axis` to `size` samples, texel centres aligned."""
+    old = values.shape[axis]
+    if size == old:
+        return values
+    x = np.clip((np.arange(size) + 0.5) * (old / size) - 0.5, 0.0, old - 1)
+    first = np.floor(x).astype(np.int64)
+    second = np.minimum(first + 1, old - 1)
+    shape = [1] * values.ndim
+    shape[axis] = size
+    t = (x - first).reshape(shape)
+    result: F64 = (
+        np.take(values, first, axis=axis) * (1.0 - t) + np.take(values, second, axis=axis) * t
+    )
+    return result
+
+
+def texels(values: ArrayLike) -> U8:
+    """Texel values on the 0..255 scale as bytes: clipped to [0, 255], rounded to nearest
+    (numpy's `rint`: exact halves go to the even byte).
+
+    >>> texels([[-3.0, 127.5, 128.5, 300.0]]).tolist()
+    [[0, 128, 128, 255]]
+    """
+    rounded: U8 = np.clip(np.rint(np.asarray(values, dtype=np.float64)), 0, 255).astype(np.uint8)
+    return rounded
+
+
+def _texel_values(rgba: ArrayLike) -> F64:
+    values = np.asarray(rgba, dtype=np.float64)
+    if values.shape[-1:] != (4,) or values.size == 0:
+        raise ValueError(f"texels must be a non-empty (..., 4) array, got shape {values.shape}")
+    return values
 
 
 # --- normal maps -------------------------------------------------------------------------------
