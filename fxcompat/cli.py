@@ -134,6 +134,12 @@ def _parser() -> argparse.ArgumentParser:
         "default: from the output's suffix",
     )
     render.add_argument(
+        "--renderer",
+        choices=("gl", "reference"),
+        help="gl: OpenGL (default); reference: fxcompat's numpy renderer, which evaluates the "
+        "effect itself and needs no GL",
+    )
+    render.add_argument(
         "--msaa",
         type=int,
         choices=(0, 1, 2, 4, 8, 16),
@@ -332,6 +338,7 @@ _SCENE_OPTIONS = {
     "keep_alpha": "--keep-alpha",
     "format": "--format",
     "msaa": "--msaa",
+    "renderer": "--renderer",
     "defines": "-D",
     "include_dirs": "-I",
 }
@@ -386,6 +393,7 @@ def scene_from_options(args: argparse.Namespace) -> Scene:
         format=args.format,
         keep_alpha=args.keep_alpha,
         samples=args.msaa,
+        renderer=args.renderer or "gl",
         camera=None if source == "quad" else Camera(),
         values=tuple(values),
         textures=tuple(textures),

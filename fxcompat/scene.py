@@ -202,6 +202,8 @@ def draw_scene(
     per model; returns (h, w, 4) RGBA, row 0 the top row: uint8, or with `float32=True` the
     unclamped float32 of an RGBA32F target. Alpha is made opaque unless `scene.keep_alpha`."""
     explicit = {v.name for v in scene.values} | {t.name for t in scene.textures}
+    if scene.renderer == "reference":
+        return _draw_reference(scene, effect, content, explicit, float32)
     ctx = effect.ctx
     samples = min(scene.samples, ctx.max_samples) if scene.samples > 1 else 0
     target = RenderTarget(ctx, scene.size, float32=float32, samples=samples)
@@ -219,6 +221,32 @@ def draw_scene(
         image = target.read()
     finally:
         target.release()
+    if not scene.keep_alpha:
+        image[..., 3] = 1.0 if float32 else 255
+    return image
+
+
+def _draw_reference(
+    scene: Scene, effect: Effect, content: Content, explicit: set[str], float32: bool
+) -> npt.NDArray[Any]:
+    """`draw_scene` through the numpy reference renderer: no GL context is made. An RGBA8
+    image is quantized as the GL target would be; an npy one is the float64 result."""
+    from fxcompat.reference import draw_reference, reference_target
+
+    if scene.samples > 1:
+        raise FxError.at(
+            Code.OPTION,
+            "the reference renderer does not multisample; render it larger and scale it down",
+            scene.spans.get("samples"),
+        )
+    target = reference_target(scene.size, scene.clear, rgba8=not float32)
+    for model, mesh in zip(scene.models, content.meshes, strict=True):
+        set_transforms(effect, transform_values(model.world, scene.camera, scene.size), explicit)
+        with located(model.span):
+            draw_reference(effect, mesh, target)
+    image = target.image()  # uint8 for the RGBA8 target
+    if float32:
+        image = image.astype(np.float32)
     if not scene.keep_alpha:
         image[..., 3] = 1.0 if float32 else 255
     return image

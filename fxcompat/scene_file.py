@@ -114,6 +114,7 @@ class Scene:
     clear: RGBA = CORNFLOWER_BLUE
     keep_alpha: bool = False
     samples: int = 0  # multisampled antialiasing: samples per pixel (0: none)
+    renderer: str = "gl"  # one of RENDERERS
     camera: Camera | None = field(default_factory=Camera)
     values: tuple[Value, ...] = ()
     textures: tuple[TextureFile, ...] = ()
@@ -144,7 +145,8 @@ _TOP_KEYS = tuple(
     "effect technique defines include_dirs output camera model parameters textures "
     "processor".split()
 )
-_OUTPUT_KEYS = ("size", "format", "clear", "keep_alpha", "samples")
+_OUTPUT_KEYS = ("size", "format", "clear", "keep_alpha", "samples", "renderer")
+RENDERERS = ("gl", "reference")  # the OpenGL runtime, or fxcompat.reference (numpy, no GL)
 SAMPLE_COUNTS = (0, 1, 2, 4, 8, 16)  # multisampling: 0 or 1 is none
 _CAMERA_KEYS = ("position", "target", "up", "fov_degrees", "near", "far")
 _MODEL_KEYS = ("path", "translation", "rotation_degrees", "scale", "world")
@@ -265,6 +267,7 @@ class _SceneReader:
             "clear": lambda v, path: self.numbers(v, path, 4),
             "keep_alpha": self.flag,
             "samples": self.samples,
+            "renderer": lambda v, path: self.choice(v, path, RENDERERS),
         }
         table = self.table(value, ("output",), _OUTPUT_KEYS)
         return {key: read[key](v, ("output", key)) for key, v in table.items()}

@@ -380,3 +380,25 @@ def test_compare_is_a_subcommand_with_its_exit_codes(tmp_path: Path) -> None:
     assert (tmp_path / "diff.png").is_file()
     assert main(["compare", a, b, "--tolerance", "41"]) == 0
     assert main(["compare", a, str(tmp_path / "missing.png")]) == 2
+
+
+def test_render_with_the_reference_renderer_agrees_with_gl(tmp_path: Path) -> None:
+    from fxcompat.cli import main
+    from fxcompat.compare import compare_images, load_image
+
+    common = [
+        "render", str(ROOT / "effects" / "NormalMap.fx"), "--model", "sphere", "--size", "64x64",
+        "--texture", f"ColorMap={ROOT / 'textures' / 'brick_color.png'}",
+        "--texture", f"NormalMap={ROOT / 'textures' / 'brick_normal.png'}",
+    ]  # fmt: skip
+    assert main([*common, "-o", str(tmp_path / "gl.png")]) == 0
+    assert main([*common, "--renderer", "reference", "-o", str(tmp_path / "ref.png")]) == 0
+    result = compare_images(
+        load_image(tmp_path / "gl.png"), load_image(tmp_path / "ref.png"), 4 / 255
+    )
+    assert result.mean_error <= 0.5 / 255 and result.over_share <= 0.001
+    assert (
+        main([*common, "--renderer", "reference", "--msaa", "4", "-o", str(tmp_path / "m.png")])
+        == 1
+    )
+    assert not (tmp_path / "m.png").exists()

@@ -33,17 +33,42 @@ def _draw(
     rgba8: bool,
     sink: DiagnosticSink | None,
 ) -> npt.NDArray[Any]:
+    target = reference_target(size, clear, float32=float32, rgba8=rgba8)
+    draw_reference(effect, mesh, target, float32=float32, sink=sink)
+    return target.image()
+
+
+def reference_target(
+    size: tuple[int, int],
+    clear: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0),
+    *,
+    float32: bool = False,
+    rgba8: bool = False,
+) -> Framebuffer:
+    """A reference render target (colour, 24-bit depth, stencil) that several draws share,
+    as the models of a scene share one GL target; `image()` reads it."""
     width, height = size
     if not (0 < width <= 16384 and 0 < height <= 16384):
         raise ValueError(f"render size must be 1..16384 pixels per side, not {size}")
+    return Framebuffer((width, height), clear, np.float32 if float32 else np.float64, rgba8=rgba8)
+
+
+def draw_reference(
+    effect: Any,
+    mesh: MeshData,
+    target: Framebuffer,
+    *,
+    float32: bool = False,
+    sink: DiagnosticSink | None = None,
+) -> None:
+    """Draw `mesh` with every pass of `effect.current_technique` into `target`, reading the
+    effect's parameter values as they are now."""
     float_dtype = np.float32 if float32 else np.float64
-    renderer = Renderer(effect, (width, height), float_dtype, sink)
-    target = Framebuffer((width, height), clear, float_dtype, rgba8=rgba8)
+    renderer = Renderer(effect, target.size, float_dtype, sink)
     # IEEE results (inf, NaN) are defined values here; NaN reaching the target is reported.
     with np.errstate(all="ignore"):
         for pass_renderer in renderer.passes():
             pass_renderer.draw(mesh, target)
-    return target.image()
 
 
 def render_reference(
@@ -93,7 +118,9 @@ __all__ = [
     "Framebuffer",
     "ReferenceWarning",
     "TextureUnit",
+    "draw_reference",
     "evaluate_function",
+    "reference_target",
     "render_reference",
     "render_reference_rgba8",
 ]
