@@ -88,8 +88,8 @@ def _parser() -> argparse.ArgumentParser:
     )
     render.add_argument(
         "--model",
-        help="model file (OBJ, glTF/GLB, PLY, STL, OFF), 'sphere', 'torus', or 'quad' "
-        "(the full-screen quad in clip space)",
+        help="model file (OBJ, glTF/GLB, PLY, STL, OFF, text .x), 'sphere', 'torus', 'quad' "
+        "(the full-screen quad in clip space) or 'grid' (a 128x128 plane, y up, to displace)",
     )
     render.add_argument("--texture", action="append", default=[], metavar="NAME=PATH")
     render.add_argument(
@@ -369,6 +369,7 @@ def scene_from_options(args: argparse.Namespace) -> Scene:
     from fxcompat.runtime import CORNFLOWER_BLUE
     from fxcompat.scene_file import (
         BASIC_EFFECT,
+        BUILTIN_MODELS,
         Camera,
         Model,
         Scene,
@@ -377,8 +378,10 @@ def scene_from_options(args: argparse.Namespace) -> Scene:
     )
 
     if args.model is None:
-        raise FxError.at(Code.OPTION, "render needs --model (a model file, sphere, torus or quad)")
-    source = args.model if args.model in ("sphere", "torus", "quad") else Path(args.model)
+        raise FxError.at(
+            Code.OPTION, "render needs --model (a model file, sphere, torus, quad or grid)"
+        )
+    source = args.model if args.model in BUILTIN_MODELS else Path(args.model)
     values = [v for path in args.params for v in load_parameter_file(path)]
     values += [parse_setting(item) for item in args.set]
     textures = [TextureFile(name, Path(path)) for name, path in map(_pair, args.texture)]

@@ -24,6 +24,8 @@ from fxcompat.compiler import CompiledEffect, compile_effect
 from fxcompat.content import (
     MeshData,
     TextureData,
+    grid,
+    load_cube_texture,
     load_model,
     load_processed_texture,
     process_model,
@@ -121,7 +123,11 @@ def load_content(scene: Scene) -> Content:
     texture_options = scene.processor.texture_options()
     for texture in scene.textures:
         with located(texture.span):
-            textures[texture.name] = load_processed_texture(texture.path, texture_options)
+            if texture.faces:  # a cube: faces as they are, with their mip chains
+                mips = texture_options.generate_mipmaps
+                textures[texture.name] = load_cube_texture(texture.faces, generate_mipmaps=mips)
+            else:
+                textures[texture.name] = load_processed_texture(texture.path, texture_options)
     return Content(meshes, textures, tuple(sink.items))
 
 
@@ -132,6 +138,8 @@ def _mesh(source: str | Path) -> MeshData:
         return y_up(torus())
     if source == "quad":
         return clip_quad()
+    if source == "grid":  # dense enough to displace
+        return grid(128)
     return load_model(source)
 
 

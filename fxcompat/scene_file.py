@@ -42,7 +42,7 @@ Vec3 = tuple[float, float, float]
 RGBA = tuple[float, float, float, float]
 Key = tuple[str | int, ...]  # a key's path in the scene: ("model", 1, "scale")
 
-BUILTIN_MODELS = ("sphere", "torus", "quad")
+BUILTIN_MODELS = ("sphere", "torus", "quad", "grid")
 FORMATS = ("png", "npy")
 MAX_SIDE = 16384
 DEFAULT_EYE: Vec3 = (0.0, 0.0, 3.0)
@@ -74,7 +74,7 @@ class Camera:
 
 @dataclass(frozen=True, slots=True, eq=False)
 class Model:
-    # source: "sphere", "torus", "quad" or a model file; world: its World matrix (4x4, XNA
+    # source: one of BUILTIN_MODELS or a model file; world: its World matrix (4x4, XNA
     # memory order); span: where the scene names it, for messages (None for --model).
     source: str | Path
     world: Matrix = field(default_factory=xna.identity)
@@ -92,10 +92,12 @@ class Value:
 
 @dataclass(frozen=True, slots=True)
 class TextureFile:
-    # Texture parameter `name` is loaded from image `path`; span as for Value.
+    # Texture parameter `name` is loaded from image `path`, or for a cube texture from the six
+    # `faces` (+X, -X, +Y, -Y, +Z, -Z; `path` is then the first); span as for Value.
     name: str
     path: Path
     span: Span | None = None
+    faces: tuple[Path, ...] = ()
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -365,13 +367,19 @@ class _SceneReader:
 
     def textures(self, value: Any) -> tuple[TextureFile, ...]:
         return tuple(
-            TextureFile(
-                name,
-                self.file(raw, ("textures", name), Code.TEXTURE),
-                self.span(("textures", name)),
-            )
-            for name, raw in self.mapping(value, ("textures",)).items()
+            self.texture(name, raw) for name, raw in self.mapping(value, ("textures",)).items()
         )
+
+    def texture(self, name: str, raw: Any) -> TextureFile:
+        """`Name = "file.png"`, or a list of six files for a cube texture."""
+        path: Key = ("textures", name)
+        if not isinstance(raw, list):
+            return TextureFile(name, self.file(raw, path, Code.TEXTURE), self.span(path))
+        if len(raw) != 6:
+            raise self.error(path, f"{_label(path)}: a cube texture is a list of 6 face images "
+                             f"(+X, -X, +Y, -Y, +Z, -Z), not {len(raw)}", Code.TEXTURE)  # fmt: skip
+        faces = tuple(self.file(face, path, Code.TEXTURE) for face in raw)
+        return TextureFile(name, faces[0], self.span(path), faces)
 
     def processor(self, value: Any) -> ModelProcessorOptions:
         """[processor]: XNA's ModelProcessor properties by their XNA names."""

@@ -416,3 +416,51 @@ def test_texture_data_refuses_levels_that_do_not_fit(
 ) -> None:
     with pytest.raises(ValueError, match=message):
         TextureData(levels, dimension=dimension)
+
+
+def test_grid_is_a_flat_clockwise_front_plane_facing_up() -> None:
+    from fxcompat.content import grid
+
+    mesh = grid(4, size=2.0)
+    assert len(mesh.positions) == 25 and len(mesh.faces) == 32
+    np.testing.assert_allclose(
+        generate_normals(mesh.positions, mesh.faces), np.tile([0, 1, 0], (25, 1)), atol=1e-6
+    )
+    corner = np.argmin(mesh.uvs.sum(axis=1))  # UV (0, 0)
+    np.testing.assert_allclose(mesh.positions[corner], [-1, 0, -1])
+    np.testing.assert_allclose(
+        mesh.uvs[np.argmax(mesh.positions[:, 0] + mesh.positions[:, 2])], [1, 1]
+    )
+
+
+def test_offset_map_is_the_negated_height_slope() -> None:
+    from fxcompat.content import encode_offset_map, height_to_offset_map
+
+    height = np.add.outer(np.zeros(4), np.arange(4.0)) / 10  # rises to the right (+u), 0.1 a texel
+    offsets = height_to_offset_map(height, strength=2.0, wrap=False)
+    np.testing.assert_allclose(offsets[..., 0], -0.2)  # b_u = -s h_u
+    np.testing.assert_allclose(offsets[..., 1], 0.0)
+    normals = height_to_normal_map(height, strength=2.0, green="directx", wrap=False)
+    np.testing.assert_allclose(normals[..., :2] / normals[..., 2:], offsets)  # the same direction
+    encoded = encode_offset_map(offsets)
+    assert encoded.shape == (4, 4, 4) and tuple(encoded[0, 0]) == (102, 128, 128, 255)
+
+
+def test_cube_textures_load_from_six_square_faces(tmp_path: Path) -> None:
+    from PIL import Image
+
+    from fxcompat.content import load_cube_texture
+
+    paths = []
+    for face in range(6):
+        paths.append(tmp_path / f"face{face}.png")
+        Image.fromarray(np.full((4, 4, 3), face * 40, np.uint8), "RGB").save(paths[-1])
+    cube = load_cube_texture(paths)
+    assert cube.dimension == "CUBE" and cube.levels[0].shape == (6, 4, 4, 4)
+    assert [int(cube.levels[0][f, 0, 0, 0]) for f in range(6)] == [0, 40, 80, 120, 160, 200]
+    assert len(cube.levels) == 3
+    Image.fromarray(np.zeros((4, 2, 3), np.uint8), "RGB").save(paths[5])
+    with pytest.raises(FxError, match="must be square"):
+        load_cube_texture(paths)
+    with pytest.raises(FxError, match="needs 6 face images"):
+        load_cube_texture(paths[:5])

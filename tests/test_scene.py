@@ -341,7 +341,7 @@ def test_an_unknown_key_lists_the_keys_allowed_and_shows_the_line(lab: Path) -> 
     first, source, caret = str(raised.value).splitlines()
     assert first.endswith(
         "unknown key 'alpha' in [output] (did you mean 'keep_alpha'?); "
-        "the keys allowed there are size, format, clear, keep_alpha, samples"
+        "the keys allowed there are size, format, clear, keep_alpha, samples, renderer"
     )
     assert (source.strip(), caret.strip()) == ("alpha = true", "^~~~~")
 

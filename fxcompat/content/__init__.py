@@ -8,7 +8,7 @@ XNA's ModelProcessor and TextureProcessor options apply through `process_model` 
 """
 
 from fxcompat.content.mesh import MeshData, build_vertex_channels, generate_normals, load_model
-from fxcompat.content.primitives import torus, uv_sphere, write_obj, y_up
+from fxcompat.content.primitives import clip_quad, grid, torus, uv_sphere, write_obj, y_up
 from fxcompat.content.processors import (
     ModelProcessorOptions,
     TextureProcessorOptions,
@@ -22,8 +22,11 @@ from fxcompat.content.textures import (
     TextureData,
     apply_color_key,
     encode_normal_map,
+    encode_offset_map,
     generate_mipmaps,
     height_to_normal_map,
+    height_to_offset_map,
+    load_cube_texture,
     load_image,
     load_texture,
     make_texture,
@@ -46,10 +49,15 @@ __all__ = [
     "XModel",
     "apply_color_key",
     "build_vertex_channels",
+    "clip_quad",
     "encode_normal_map",
+    "encode_offset_map",
     "generate_mipmaps",
     "generate_normals",
+    "grid",
     "height_to_normal_map",
+    "height_to_offset_map",
+    "load_cube_texture",
     "load_image",
     "load_model",
     "load_processed_texture",

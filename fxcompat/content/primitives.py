@@ -1,5 +1,5 @@
-"""Analytic test meshes (UV sphere, torus, a clip-space quad) in XNA conventions, and an OBJ
-writer.
+"""Analytic test meshes (UV sphere, torus, a clip-space quad, a flat grid) in XNA conventions,
+and an OBJ writer.
 
 The meshes have exact unit normals and UVs from their parametrization, so tangent generation
 can be checked against analytic frames, and they are what `models/make_models.py` ships. Both
@@ -128,6 +128,39 @@ def clip_quad() -> MeshData:
         normals=np.tile([0.0, 0.0, 1.0], (4, 1)),
         uvs=np.column_stack([corners[:, 0] + 1.0, 1.0 - corners[:, 1]]) / 2.0,
         name="quad",
+    )
+
+
+def grid(segments: int = 64, size: float = 2.0) -> MeshData:
+    """A flat square grid of segments x segments cells in the xz plane (y = 0), facing +y, for
+    displacement mapping, which moves vertices and so needs many of them.
+
+    It spans -size/2 .. size/2 in x and z; UV (0, 0) is its corner at (-size/2, 0, -size/2)
+    (the far left seen from +z above), u grows with x and v with z, so seen from above with
+    -z away from the viewer the texture reads the right way round. Triangles are
+    clockwise-front seen from +y.
+
+    >>> mesh = grid(2)
+    >>> len(mesh.positions), len(mesh.faces), mesh.normals[0].tolist()
+    (9, 8, [0.0, 1.0, 0.0])
+    """
+    if segments < 1:
+        raise ValueError(f"grid needs at least 1 segment, got {segments}")
+    steps = np.linspace(0.0, 1.0, segments + 1)
+    v, u = np.meshgrid(steps, steps, indexing="ij")
+    u, v = u.ravel(), v.ravel()
+    positions = np.column_stack([(u - 0.5) * size, np.zeros_like(u), (v - 0.5) * size])
+    index = np.arange(len(u)).reshape(segments + 1, segments + 1)
+    a, b = index[:-1, :-1].ravel(), index[:-1, 1:].ravel()  # row v, columns u and u + 1
+    c, d = index[1:, :-1].ravel(), index[1:, 1:].ravel()  # row v + 1 (nearer +z)
+    # Seen from +y, (a, b, d) and (a, d, c) turn clockwise: x right, z toward the viewer.
+    faces = np.concatenate([np.column_stack([a, b, d]), np.column_stack([a, d, c])])
+    return MeshData(
+        positions=positions.astype(np.float32),
+        faces=faces.astype(np.int32),
+        normals=np.tile([0.0, 1.0, 0.0], (len(u), 1)).astype(np.float32),
+        uvs=np.column_stack([u, v]).astype(np.float32),
+        name="grid",
     )
 
 

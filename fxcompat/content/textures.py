@@ -135,6 +135,31 @@ def load_texture(path: str | PathLike[str], *, generate_mipmaps: bool = True) ->
     return TextureData(levels=levels, name=Path(path).name)
 
 
+def load_cube_texture(
+    faces: Sequence[str | PathLike[str]], *, generate_mipmaps: bool = True
+) -> TextureData:
+    """A cube texture from six square image files of one size, in D3D's face order +X, -X,
+    +Y, -Y, +Z, -Z (`CUBE_FACES`), each with row 0 at its top (t = 0), as D3D stores faces.
+
+    Raises:
+        FxError: (code E0101) if a file is unreadable, there are not six, or their sizes
+            differ or are not square.
+    """
+    paths = [Path(p) for p in faces]
+    if len(paths) != 6:
+        raise FxError.at(Code.TEXTURE, f"a cube texture needs 6 face images "
+                         f"({', '.join(CUBE_FACES)}), not {len(paths)}")  # fmt: skip
+    images = [load_image(p) for p in paths]
+    first = images[0].shape
+    for path, image in zip(paths, images, strict=True):
+        if image.shape != first or image.shape[0] != image.shape[1]:
+            raise FxError.at(Code.TEXTURE, f"cube face {str(path)!r} is {image.shape[1]}x"
+                             f"{image.shape[0]}; the faces must be square and all "
+                             f"{first[1]}x{first[0]}")  # fmt: skip
+    name = paths[0].name
+    return make_texture(np.stack(images), "CUBE", generate_mipmaps=generate_mipmaps, name=name)
+
+
 def load_image(path: str | PathLike[str]) -> U8:
     """The pixels of an image file as (h, w, 4) uint8 RGBA, row 0 the top row, converted as
     `load_texture` converts them, before any processing.
@@ -417,6 +442,30 @@ def _neighbour_differences(h: F64, wrap: bool) -> tuple[F64, F64]:
     dy = np.gradient(h, axis=0) if h.shape[0] > 1 else np.zeros_like(h)
     dx = np.gradient(h, axis=1) if h.shape[1] > 1 else np.zeros_like(h)
     return dy, dx
+
+
+def height_to_offset_map(height: ArrayLike, strength: float = 1.0, wrap: bool = True) -> F64:
+    """An offset-vector map of a height map: per texel (b_u, b_v) = (-s h_u, -s h_v), the
+    amounts a normal moves along +u (T) and +v (B), with h_u, h_v the central neighbour
+    differences of `height_to_normal_map` (so N + b_u T + b_v B is, before normalizing, the
+    DirectX normal map's normal). (h, w, 2) float64; `encode_offset_map` stores it."""
+    h = np.asarray(height, dtype=np.float64)
+    if h.ndim != 2 or h.size == 0 or not np.isfinite(h).all():
+        raise ValueError(f"height must be a finite, non-empty (h, w) array, got shape {h.shape}")
+    dh_dv, dh_du = _neighbour_differences(h, wrap)
+    offsets: F64 = np.stack([-strength * dh_du, -strength * dh_dv], axis=-1)
+    return offsets
+
+
+def encode_offset_map(offsets: ArrayLike) -> U8:
+    """Store (b_u, b_v) offsets in [-1, 1] as RGBA8 red and green, (c + 1) * 127.5 rounded,
+    like a normal map's x and y; blue 128, alpha 255."""
+    b = np.asarray(offsets, dtype=np.float64)
+    if b.ndim != 3 or b.shape[2] != 2 or not np.isfinite(b).all():
+        raise ValueError(f"offsets must be finite with shape (h, w, 2), got {b.shape}")
+    rg = np.rint((np.clip(b, -1.0, 1.0) + 1.0) * 127.5)
+    rest = np.broadcast_to([128.0, 255.0], (*b.shape[:2], 2))
+    return np.concatenate([rg, rest], axis=-1).astype(np.uint8)
 
 
 def encode_normal_map(normals: ArrayLike) -> U8:
