@@ -147,8 +147,8 @@ def grid(segments: int = 64, size: float = 2.0) -> MeshData:
     if segments < 1:
         raise ValueError(f"grid needs at least 1 segment, got {segments}")
     steps = np.linspace(0.0, 1.0, segments + 1)
-    v, u = np.meshgrid(steps, steps, indexing="ij")
-    u, v = u.ravel(), v.ravel()
+    v_rows, u_rows = np.meshgrid(steps, steps, indexing="ij")
+    u, v = u_rows.ravel(), v_rows.ravel()
     positions = np.column_stack([(u - 0.5) * size, np.zeros_like(u), (v - 0.5) * size])
     index = np.arange(len(u)).reshape(segments + 1, segments + 1)
     a, b = index[:-1, :-1].ravel(), index[:-1, 1:].ravel()  # row v, columns u and u + 1
