@@ -16,7 +16,7 @@ float ReflDistort = 0.44;                               // how much the bumps be
 float RefrDistort = 0.40;                               // ... and the refracted colour
 float4 RefrColor = float4(0.34, 0.85, 0.92, 1);         // colour seen into the water
 float4 WaveSpeed = float4(0.09, 0.02, -0.07, -0.03);    // map 1 (x, y), map 2 (z, w) per second
-float4 HorizonColor = float4(0.17, 0.24, 0.31, 1);      // tints reflections near the horizon
+float4 HorizonColor = float4(0.72, 0.82, 0.92, 0.35);  // tints reflections near the horizon
 
 texture2D BumpMap;                                      // a normal map (DirectX green)
 sampler2D BumpSampler = sampler_state
