@@ -571,3 +571,10 @@ def test_d3d10_rasterizer_state_culls_by_its_front_face(
     left = to8(RED) if drawn in ("both", "cw") else np.zeros(4, int)
     right = to8(GREEN) if drawn in ("both", "ccw") else np.zeros(4, int)
     assert np.array_equal(t.read(), np.where(LEFT_MASK[..., None], left, right))
+
+
+def test_d3d9_both_src_alpha_sets_both_factors(ctx: Any, target: Any) -> None:
+    t = target(clear=DST)
+    draw(state_effect(ctx, "AlphaBlendEnable = true; SrcBlend = BothSrcAlpha;"), FULL, SRC)
+    expected = to8(d3d_blend("SrcAlpha", "InvSrcAlpha", "Add", SRC, DST))
+    np.testing.assert_allclose(t.read()[0, 0], expected, atol=BLEND_TOLERANCE)

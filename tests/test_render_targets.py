@@ -161,3 +161,28 @@ def test_sampling_the_target_being_drawn_into_is_an_error(ctx: Any) -> None:
     finally:
         restore_default_states(ctx)
         target.release()
+
+
+def test_a_render_target_sampled_with_a_mip_filter_reads_its_pixels(ctx: Any) -> None:
+    # XNA's default sampler has MipFilter = Linear; a render target has one level.
+    text = QUAD_FX.replace("MipFilter = None;", "MipFilter = Linear;")
+    first = quad_effect(ctx, "Color")
+    first.parameters["Color"].set_value((0.25, 0.5, 0.75, 1.0))
+    source = Effect(
+        compile_effect(SourceFile("mips.fx", text.format(
+            pixel="tex2D(SourceSampler, input.UV)",
+            passes=PASS.format(index=0, states=""),
+        ))),
+        ctx,
+    )  # fmt: skip
+    middle = RenderTarget(ctx, (SIZE, SIZE))
+    final = RenderTarget(ctx, (SIZE, SIZE))
+    try:
+        draw_into(middle, first, screen_quad())
+        source.parameters["Source"].set_value(middle)
+        draw_into(final, source, screen_quad())
+        got = final.read()
+    finally:
+        final.release()
+        middle.release()
+    assert np.array_equal(got[3, 3], [64, 128, 191, 255])

@@ -75,7 +75,10 @@ class RenderTarget:
         # The colour to sample and read: a texture; a multisampled target draws into a
         # renderbuffer and resolves into it.
         self.color = ctx.texture((width, height), 4, dtype=dtype)
-        self.color.filter = (0x2601, 0x2601)  # GL_LINEAR: sampled with the sampler's states
+        # One level, and GL told so (base = max level = 0): a sampler with a mip filter, XNA's
+        # default, then reads level 0 as D3D does, where GL would call the texture incomplete
+        # (missing levels) and sample black.
+        self.color.build_mipmaps(0, 0)
         drawn = (
             ctx.renderbuffer((width, height), 4, samples=samples, dtype=dtype) if samples else None
         )

@@ -187,7 +187,7 @@ def resolve_pass_states(
             sink.warn(Code.UNSUPPORTED, message, state.span)
         else:
             values[state.name.lower()] = state.value
-    colour = (_factor(values.get("srcblend", "one")), _factor(values.get("destblend", "zero")))
+    colour = _colour_factors(values, sink, p)
     colour_op = _BLEND_OPS.get(str(values.get("blendop", "add")), 0x8006)
     separate = _flag(values.get("separatealphablendenable", False))
     alpha = (
@@ -379,6 +379,27 @@ def _cull(value: Any) -> str | None:
 
 def _factor(value: Any) -> int:
     return _BLEND_FACTORS.get(str(value), 1)
+
+
+# D3D9's obsolete pairs set both factors from SrcBlend; the dual-source factors need a second
+# pixel-shader colour that GL 3.3 core cannot blend with.
+_BOTH = {
+    "bothsrcalpha": ("srcalpha", "invsrcalpha"),
+    "bothinvsrcalpha": ("invsrcalpha", "srcalpha"),
+}
+_DUAL_SOURCE = {"srccolor2", "invsrccolor2"}
+
+
+def _colour_factors(values: dict[str, Any], sink: DiagnosticSink, p: Pass) -> tuple[int, int]:
+    source, dest = str(values.get("srcblend", "one")), str(values.get("destblend", "zero"))
+    if source in _BOTH:
+        source, dest = _BOTH[source]
+    for name, state in ((source, "SrcBlend"), (dest, "DestBlend")):
+        if name in _DUAL_SOURCE:
+            found = p.state(state)
+            message = f"{state} = {name}: dual-source blending is not applied (One is used)"
+            sink.warn(Code.UNSUPPORTED, message, found.span if found else p.span)
+    return _factor(source), _factor(dest)
 
 
 GL_STENCIL_TEST, GL_SCISSOR_TEST, GL_FRONT, GL_BACK = 0x0B90, 0x0C11, 0x0404, 0x0405
