@@ -13,7 +13,7 @@ DEMO_ARGS := render effects/NormalMap.fx --model models/sphere.obj \
 	--texture ColorMap=textures/brick_color.png --texture NormalMap=textures/brick_normal.png \
 	--size 512x512 -o out/NormalMap.png --timings
 
-.PHONY: demo test check pytest update-golden bench fuzz setup system-packages clean
+.PHONY: demo test check pytest update-golden bench fuzz setup system-packages clean gallery
 
 demo: setup
 	$(BIN)/fxcompat $(DEMO_ARGS)
@@ -40,6 +40,11 @@ bench: setup
 	$(BIN)/python bench/frontend.py
 	$(BIN)/python bench/preprocess.py
 	$(BIN)/python bench/runtime.py
+	$(BIN)/python bench/speed_error.py
+	$(BIN)/python bench/batch.py
+
+gallery: setup
+	$(BIN)/python scenes/make_gallery.py
 
 fuzz: setup
 	$(BIN)/python -m tests.fuzzing --seed 1 --count 20000

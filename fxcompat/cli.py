@@ -1,15 +1,17 @@
-"""The `fxcompat` command: `translate`, `inspect`, `render` and `compare`.
+"""The `fxcompat` command: `translate`, `inspect`, `render`, `compare` and `check`.
 
 Every user mistake ends as an `FxError`, printed fxc-style (`file.fx(12,9): error X3004: ...`
 with the source line and a caret) on stderr with exit status 1; nothing is written then, and
 whatever is written appears whole (see `files.py`). Usage errors exit 2, as argparse does.
 `compare` exits 1 when the images differ, so its user errors exit 2 (`fxcompat.compare`).
+`translate DIR` and `render DIR` run a batch over a folder (`fxcompat.batch`), and `check`
+reports on effects without writing anything (`fxcompat.checking`); this module only wires
+their arguments.
 """
 
 from __future__ import annotations
 
 import argparse
-import io
 import json
 import sys
 import time
@@ -18,14 +20,14 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import numpy.typing as npt
 
 from fxcompat.compare import add_compare_arguments, run_compare
 from fxcompat.compiler import CompiledEffect, compile_effect
 from fxcompat.diagnostics import Code, FxError, Severity
 from fxcompat.effect.report import PassUse, describe, render_text
-from fxcompat.files import write_bytes_atomically, write_text_atomically
-from fxcompat.glsl import PassGLSL, Translation
+from fxcompat.files import write_text_atomically
+from fxcompat.glsl import Translation
+from fxcompat.outputs import output_format, translation_files, write_image
 
 if TYPE_CHECKING:  # imported when rendering: fxcompat.scene loads the GL runtime
     from fxcompat.content.processors import ModelProcessorOptions
@@ -63,6 +65,7 @@ def _parser() -> argparse.ArgumentParser:
         help="print the output of an earlier stage instead",
     )
     _add_half_pixel_argument(translate)
+    _add_batch_arguments(translate)
     translate.set_defaults(handler=run_translate)
 
     inspect = commands.add_parser(
@@ -150,7 +153,22 @@ def _parser() -> argparse.ArgumentParser:
     render.add_argument("--timings", action="store_true", help="print the time of each stage")
     render.add_argument("-o", "--output", type=Path, required=True, help="file to write")
     _add_half_pixel_argument(render)
+    _add_batch_arguments(render)
     render.set_defaults(handler=run_render)
+
+    check = commands.add_parser(
+        "check",
+        help="check effects (files, or folders of .fx files): every stage and the GLSL of "
+        "every pass in the driver, nothing rendered; exit 1 if any has an error",
+    )
+    check.add_argument("effects", type=Path, nargs="+", metavar="FX|DIR")
+    check.add_argument("-D", dest="defines", action="append", default=[], metavar="NAME[=VALUE]")
+    check.add_argument(
+        "-I", dest="include_dirs", action="append", default=[], type=Path, metavar="DIR"
+    )
+    check.add_argument("--json", action="store_true", help="print one JSON object instead")
+    check.add_argument("--jobs", type=_positive, metavar="N", help=_JOBS_HELP)
+    check.set_defaults(handler=run_check)
     return parser
 
 
@@ -170,6 +188,56 @@ def _add_half_pixel_argument(parser: argparse.ArgumentParser) -> None:
         action="store_true",
         help="emulate D3D9's pixel centres (half a pixel off GL's), to compare with XNA on D3D9",
     )
+
+
+_JOBS_HELP = "worker processes (default: one per core; 1 works in this process)"
+
+
+def _add_batch_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--jobs", type=_positive, metavar="N", help=f"with a folder: {_JOBS_HELP}")
+    parser.add_argument(
+        "--force", action="store_true", help="with a folder: redo every file, ignoring the cache"
+    )
+
+
+def _positive(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected a whole number of 1 or more, not {text!r}")
+    return value
+
+
+def _folder_only(args: argparse.Namespace) -> None:
+    """--jobs and --force mean something only for a folder."""
+    given = [flag for flag in ("jobs", "force") if getattr(args, flag)]
+    if given:
+        flags = " and ".join(f"--{flag}" for flag in given)
+        verb = "applies" if len(given) == 1 else "apply"
+        what = f"{str(args.effect)!r} is a single file" if args.effect else "no folder is given"
+        raise FxError.at(Code.OPTION, f"{flags} {verb} only to a folder; {what}")
+
+
+def _run_folder(command: str, args: argparse.Namespace) -> int:
+    from fxcompat.batch import Options, run_folder
+
+    if args.output is None:
+        raise FxError.at(Code.OPTION, f"{command} of a folder needs -o OUT, the folder to write to")
+    options = Options(
+        defines=_defines(getattr(args, "defines", [])),
+        include_dirs=tuple(getattr(args, "include_dirs", [])),
+        half_pixel_offset=args.d3d9_half_pixel,
+        force=args.force,
+    )
+    return run_folder(command, args.effect, args.output, options, args.jobs)
+
+
+def run_check(args: argparse.Namespace) -> int:
+    from fxcompat.checking import run_check as check
+
+    return check(args.effects, _defines(args.defines), args.include_dirs, args.jobs, args.json)
 
 
 def _defines(items: list[str]) -> dict[str, str]:
@@ -194,6 +262,11 @@ def _compile(args: argparse.Namespace) -> CompiledEffect:
 
 
 def run_translate(args: argparse.Namespace) -> int:
+    if args.effect.is_dir():
+        if args.stage != "glsl":
+            raise FxError.at(Code.OPTION, "--stage prints one effect; give a .fx file with it")
+        return _run_folder("translate", args)
+    _folder_only(args)
     if args.stage != "glsl":
         print(_earlier_stage(args))
         return 0
@@ -223,39 +296,6 @@ def _earlier_stage(args: argparse.Namespace) -> str:
     if args.stage == "parse":
         return ast.dump(module)
     return ast.dump(check(module).module)
-
-
-def translation_files(compiled: CompiledEffect) -> dict[str, str]:
-    """File name -> text: `<technique>.<pass>.vert/.frag`, `adaptations.txt`, `interface.json`."""
-    files: dict[str, str] = {}
-    for p in compiled.translation.passes:
-        stem = f"{p.technique}.{p.name}"
-        files[f"{stem}.vert"] = p.vertex
-        files[f"{stem}.frag"] = p.fragment
-    adaptations = compiled.translation.adaptations
-    files["adaptations.txt"] = "".join(f"- {line}\n" for line in adaptations)
-    interfaces = {f"{p.technique}.{p.name}": interface_json(p) for p in compiled.translation.passes}
-    files["interface.json"] = json.dumps(interfaces, indent=2) + "\n"
-    return files
-
-
-def interface_json(p: PassGLSL) -> dict[str, Any]:
-    """A pass's interface as plain JSON data."""
-    i = p.interface
-    return {
-        "attributes": [vars_of(a) for a in i.attributes],
-        "varyings": [{**vars_of(v), "type": str(v.type)} for v in i.varyings],
-        "outputs": [vars_of(o) for o in i.outputs],
-        "uniforms": [
-            {"name": u.name, "glsl_name": u.glsl_name, "type": str(u.type)} for u in i.uniforms
-        ],
-        "samplers": [vars_of(s) for s in i.samplers],
-        "renames": i.renames,
-    }
-
-
-def vars_of(record: Any) -> dict[str, Any]:
-    return {name: getattr(record, name) for name in record.__slots__}
 
 
 # ---- inspect ---------------------------------------------------------------------------------
@@ -290,6 +330,10 @@ def pass_uses(translation: Translation) -> dict[tuple[str, str], PassUse]:
 def run_render(args: argparse.Namespace) -> int:
     from fxcompat.scene import bind_effect, compile_scene, draw_scene, load_content
 
+    if args.effect is not None and args.effect.is_dir():
+        _no_scene_options(args, f"a folder of scene files: each scene in {str(args.effect)!r}")
+        return _run_folder("render", args)
+    _folder_only(args)
     timings: dict[str, float] = {}
     start = time.perf_counter()
     scene = _scene(args)
@@ -353,14 +397,18 @@ def _scene(args: argparse.Namespace) -> Scene:
 
     if args.effect is None or not is_scene_file(args.effect):
         return scene_from_options(args)
+    _no_scene_options(args, f"a scene file: {str(args.effect)!r}")
+    return load_scene(args.effect)
+
+
+def _no_scene_options(args: argparse.Namespace, what: str) -> None:
     given = [flag for dest, flag in _SCENE_OPTIONS.items() if getattr(args, dest)]
     if given:
         raise FxError.at(
             Code.OPTION,
-            f"{', '.join(given)} cannot be used with a scene file: {str(args.effect)!r} "
+            f"{', '.join(given)} cannot be used with {what} "
             "gives the models, values and output itself",
         )
-    return load_scene(args.effect)
 
 
 def scene_from_options(args: argparse.Namespace) -> Scene:
@@ -434,13 +482,6 @@ def parse_processor_options(items: Sequence[str]) -> ModelProcessorOptions:
     return ModelProcessorOptions(**changes)
 
 
-def output_format(chosen: str | None, path: Path) -> str:
-    """The format asked for, else npy for a `.npy` output and png for anything else."""
-    if chosen is not None:
-        return chosen
-    return "npy" if path.suffix.lower() == ".npy" else "png"
-
-
 def _pair(item: str) -> tuple[str, str]:
     name, sep, value = item.partition("=")
     if not sep or not name:
@@ -480,31 +521,6 @@ def parse_setting(item: str) -> Value:
     if word in ("true", "false"):
         return Value(name, np.array(1.0 if word == "true" else 0.0))
     return Value(name, np.asarray(parse_numbers(text, f"--set {name}"), dtype=np.float64))
-
-
-def write_image(path: Path, image: npt.NDArray[Any], fmt: str) -> None:
-    """Write an (h, w, 4) image atomically: uint8 as PNG, or any dtype as a .npy array."""
-    if fmt == "npy":
-        buffer = io.BytesIO()
-        np.save(buffer, image, allow_pickle=False)
-        _write(path, buffer.getvalue())
-    else:
-        write_png(path, image)
-
-
-def write_png(path: Path, image: npt.NDArray[np.uint8]) -> None:
-    """Write an (h, w, 4) uint8 image as PNG, atomically."""
-    from PIL import Image
-
-    buffer = io.BytesIO()
-    Image.fromarray(image, "RGBA").save(buffer, format="PNG")
-    _write(path, buffer.getvalue())
-
-
-def _write(path: Path, data: bytes) -> None:
-    if path.parent and not path.parent.exists():
-        path.parent.mkdir(parents=True, exist_ok=True)
-    write_bytes_atomically(path, data)
 
 
 if __name__ == "__main__":  # pragma: no cover

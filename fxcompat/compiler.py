@@ -39,14 +39,18 @@ def compile_effect(
     defines: Mapping[str, str] | None = None,
     include_dirs: Sequence[str | os.PathLike[str]] = (),
     half_pixel_offset: bool = False,
+    warnings: list[Diagnostic] | None = None,
 ) -> CompiledEffect:
     """Run every front-end stage on the effect at `path` (or held in a `SourceFile`, whose
     includes resolve from the directory of its name); raises FxError on errors.
 
     `half_pixel_offset=True` emulates D3D9's pixel centres (off, as in D3D10+ and MonoGame).
+    A `warnings` list given gets every warning of the stages that ran, also when a later
+    stage fails (the FxError carries only that stage's errors); `fxcompat check` shows both.
     """
+    found: list[Diagnostic] = [] if warnings is None else warnings
     try:
-        return _compile(path, defines, include_dirs, half_pixel_offset)
+        return _compile(path, defines, include_dirs, half_pixel_offset, found)
     except RecursionError:
         # Backstop for every stage: a tree too deep for Python's stack is the input's fault.
         message = "the effect nests expressions or statements too deeply to process"
@@ -58,6 +62,7 @@ def _compile(
     defines: Mapping[str, str] | None,
     include_dirs: Sequence[str | os.PathLike[str]],
     half_pixel_offset: bool,
+    found: list[Diagnostic],
 ) -> CompiledEffect:
     timings: dict[str, float] = {}
     start = time.perf_counter()
@@ -76,12 +81,15 @@ def _compile(
     lap("typecheck")
     sink = DiagnosticSink()
     name = path.name if isinstance(path, SourceFile) else path
-    model = build(typed, sink, name=Path(name).stem)
-    sink.raise_if_errors()
-    lap("effect")
-    file_ids = {f.name: i for i, f in enumerate(pre.files)}
-    translation = translate_effect(model, sink, file_ids, half_pixel_offset)
-    sink.raise_if_errors()
-    lap("glsl")
+    try:
+        model = build(typed, sink, name=Path(name).stem)
+        sink.raise_if_errors()
+        lap("effect")
+        file_ids = {f.name: i for i, f in enumerate(pre.files)}
+        translation = translate_effect(model, sink, file_ids, half_pixel_offset)
+        sink.raise_if_errors()
+        lap("glsl")
+    finally:
+        found.extend((*typed.warnings, *sink.warnings))
     warnings = (*typed.warnings, *sink.warnings)
     return CompiledEffect(pre, typed, model, translation, warnings, timings)

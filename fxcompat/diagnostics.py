@@ -57,6 +57,7 @@ class Code(enum.StrEnum):
     TEXTURE = "E0101"
     PARAMETER = "E0200"
     OPTION = "E0300"
+    INTERNAL = "E0900"  # a bug in fxcompat, reported for one file so a batch goes on
 
 
 @dataclass(frozen=True, slots=True)
@@ -82,6 +83,19 @@ class Diagnostic:
             width = max(1, self.span.end_col - self.span.col)
         caret = " " * (self.span.col - 1) + "^" + "~" * (width - 1)
         return f"{head}\n    {text}\n    {caret}"
+
+    def record(self) -> dict[str, str | int | None]:
+        """The diagnostic as JSON data: code, severity, file, line, col (None without a
+        location) and message, as `fxcompat check --json` and batch summaries give it."""
+        span = self.span
+        return {
+            "code": self.code.value,
+            "severity": self.severity.value,
+            "file": span.file if span else None,
+            "line": span.line if span else None,
+            "col": span.col if span else None,
+            "message": self.message,
+        }
 
 
 def error(code: Code, message: str, span: Span | None = None) -> Diagnostic:

@@ -51,7 +51,7 @@ from fxcompat.ppexpr import Where as _Where
 from fxcompat.ppmacros import Expander, Macro, define_body, is_plain, parse_define, render, tokenize
 from fxcompat.source import LineMap, LineOrigin, SourceFile, Span
 
-__all__ = ["PREDEFINED", "Preprocessed", "preprocess"]
+__all__ = ["PREDEFINED", "Preprocessed", "files_read", "preprocess"]
 
 PREDEFINED: Mapping[str, str] = {"FXCOMPAT": "1", "OPENGL": "1", "GLSL": "1", "MGFX": "1"}
 
@@ -114,6 +114,32 @@ def preprocess(
         include_dirs = (include_dirs,)
     with _without_cycle_collector():
         return _Run(main, defines or {}, [os.fspath(d) for d in include_dirs]).run()
+
+
+def files_read(
+    source: SourceFile | str | os.PathLike[str],
+    *,
+    defines: Mapping[str, str] | None = None,
+    include_dirs: Sequence[str | os.PathLike[str]] = (),
+) -> tuple[SourceFile, ...]:
+    """The files `preprocess` reads with these arguments, as far as it gets: the main file
+    first, then each include in the order first included, up to the first error (an include
+    that cannot be found is not among them). What `fxcompat.batch` keys its cache on: the
+    preprocessor's output is a function of these files' names and texts and the arguments.
+
+    Raises:
+        FxError: only when the main file itself cannot be read.
+    """
+    main = source if isinstance(source, SourceFile) else _read_main(os.fspath(source))
+    if isinstance(include_dirs, (str, os.PathLike)):
+        include_dirs = (include_dirs,)
+    run = _Run(main, defines or {}, [os.fspath(d) for d in include_dirs])
+    with _without_cycle_collector():
+        try:
+            run.run()
+        except (FxError, RecursionError):
+            pass  # the files read so far are what the error depends on
+    return tuple(run.files.values())
 
 
 @contextmanager

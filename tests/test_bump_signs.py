@@ -105,9 +105,7 @@ def mirrored(mesh: MeshData) -> MeshData:
     return MeshData(mesh.positions, mesh.faces, mesh.normals, uvs, name=f"mirrored {mesh.name}")
 
 
-def around_the_dome(
-    mesh: MeshData, du: float, dv: float = 1.0, shift_v: float = 0.0
-) -> MeshData:
+def around_the_dome(mesh: MeshData, du: float, dv: float = 1.0, shift_v: float = 0.0) -> MeshData:
     """UVs moved by `shift_v` along v (the torus: half a turn puts the dome on the outer
     equator) and scaled by `du`, `dv` about 0.5, so the dome is round and on the side facing
     the camera (a sphere's u spans 360 degrees and its v 180; a torus's u its large circle

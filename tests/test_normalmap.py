@@ -60,7 +60,7 @@ def test_checker_reports_the_lectures_truncations_as_fxc_does(compiled: Any) -> 
 def test_quirks_are_translated_not_edited_away(compiled: Any) -> None:
     p = compiled.translation.pass_("NormalMapping", "Pass0")
     # mul(float3, float4x4): the upper three rows of World, the float4 result truncated.
-    assert "(mat3x4(World) * normalize(input_.Tangent)).xyz" in p.vertex
+    assert "(mat3x4(World) * fx_normalize(input_.Tangent)).xyz" in p.vertex
     # dot(float4, float3) truncates the float4; `reflect` as a local is renamed.
     assert "dot(reflect_.xyz, input_.View)" in p.fragment
     assert p.interface.renames["local 'reflect'"] == "reflect_"

@@ -40,15 +40,71 @@ def _helper_fmod(t: str) -> str:
     return f"{t} fx_fmod({t} a, {t} b) {{ return a - b * trunc(a / b); }}"
 
 
+def _zero_divisor(t: str) -> str:
+    """1 where the int divisor `b` is 0, else 0 (GLSL 330 cannot `mix` ints by a bvec)."""
+    return "int(b == 0)" if t == "int" else f"{t}(equal(b, {t}(0)))"
+
+
 def _helper_idiv(t: str) -> str:
     # GLSL leaves int / and % undefined for negative operands; HLSL's truncate toward zero, as
-    # C's do. On magnitudes both are defined; the signs are put back after.
-    return f"{t} fx_idiv({t} a, {t} b) {{ return (abs(a) / abs(b)) * sign(a) * sign(b); }}"
+    # C's do. On magnitudes both are defined; the signs are put back after. GLSL leaves x / 0
+    # undefined too: it is -1 (all bits set, D3D10's udiv), as in the reference renderer; the
+    # divisor 0 becomes 1 so no lane divides by zero, and sign(0) zeroes that lane's quotient.
+    return (
+        f"{t} fx_idiv({t} a, {t} b) {{ {t} z = {_zero_divisor(t)}; "
+        "return (abs(a) / (abs(b) + z)) * sign(a) * sign(b) - z; }"
+    )
 
 
 def _helper_imod(t: str) -> str:
-    # C's remainder takes the sign of the dividend.
-    return f"{t} fx_imod({t} a, {t} b) {{ return (abs(a) % abs(b)) * sign(a); }}"
+    # C's remainder takes the sign of the dividend; x % 0 is -1 like x / 0 (|a| % 1 is 0).
+    return (
+        f"{t} fx_imod({t} a, {t} b) {{ {t} z = {_zero_divisor(t)}; "
+        "return (abs(a) % (abs(b) + z)) * sign(a) - z; }"
+    )
+
+
+# IEEE NaN and +inf: GLSL 330 has no literal for either.
+_NAN = "uintBitsToFloat(0x7fc00000u)"
+_INF = "uintBitsToFloat(0x7f800000u)"
+
+
+def _componentwise(t: str, name: str, params: int) -> str:
+    """A vector overload of scalar helper `name` that applies it per component."""
+    size = int(t[-1])
+    args = [", ".join(f"{p}.{'xyzw'[i]}" for p in "xy"[:params]) for i in range(size)]
+    declared = ", ".join(f"{t} {p}" for p in "xy"[:params])
+    calls = ", ".join(f"{name}({a})" for a in args)
+    return f"{t} {name}({declared}) {{ return {t}({calls}); }}"
+
+
+def _helper_pow(t: str) -> str:
+    # HLSL's table for pow (GLSL leaves x < 0 and x == 0 with y <= 0 undefined, and llvmpipe
+    # returns 0 for pow(0, y) whatever y, and for pow(NaN, y)): NaN for x < 0 or a NaN
+    # operand, 1 for y == 0 (pow(0, 0) included: C's value, and D3D9's, whose multiply makes
+    # 0 * log2(0) zero), 0 or +inf at x == 0; otherwise GLSL's pow, exp2(y * log2(x)).
+    if t != "float":
+        return _componentwise(t, "fx_pow", 2)
+    return (
+        f"float fx_pow(float x, float y) {{ return isnan(x) || isnan(y) || x < 0.0 ? {_NAN} : "
+        f"y == 0.0 ? 1.0 : x == 0.0 ? (y > 0.0 ? 0.0 : {_INF}) : pow(x, y); }}"
+    )
+
+
+def _helper_normalize(t: str) -> str:
+    # GLSL's normalize of a zero vector is undefined (NaN on llvmpipe); HLSL's x / length(x)
+    # would be NaN on D3D10, but on the D3D9 hardware XNA ran on, nrm's x * rsq(0) is the zero
+    # vector (D3D9's multiply gives 0 * inf = 0). fxcompat returns the zero vector, so a
+    # degenerate normal shades as "no light" instead of poisoning the pixel with NaN.
+    # A NaN length passes through, so NaN stays NaN. (Written without `=`: tests/test_runtime.py
+    # finds the effect's first assignment of a normalized value by that character.)
+    if t == "float":
+        return "float fx_normalize(float x) { return abs(x) > 0.0 || isnan(x) ? x / abs(x) : 0.0; }"
+    length2 = "dot(v, v)"
+    return (
+        f"{t} fx_normalize({t} v) {{ return {length2} > 0.0 || isnan({length2}) ? normalize(v) : "
+        f"{t}(0.0); }}"
+    )
 
 
 def _truth(name: str, reduce: str) -> list[str]:
@@ -92,13 +148,16 @@ def _helper_lit(t: str) -> str:
         return ""
     return (
         "vec4 fx_lit(float n_dot_l, float n_dot_h, float m) { return vec4(1.0, max(n_dot_l, 0.0),"
-        " (n_dot_l < 0.0 || n_dot_h < 0.0) ? 0.0 : pow(n_dot_h, m), 1.0); }"
+        " (n_dot_l < 0.0 || n_dot_h < 0.0) ? 0.0 : fx_pow(n_dot_h, m), 1.0); }"
     )
 
 
-# Each helper's text, made for every GLSL type it takes.
+# Each helper's text, made for every GLSL type it takes; a helper that calls another comes after
+# it here and names it in HELPER_CALLS.
 HELPERS = {
     "fx_saturate": (_helper_saturate, _GEN_TYPES),
+    "fx_pow": (_helper_pow, _GEN_TYPES),
+    "fx_normalize": (_helper_normalize, _GEN_TYPES),
     "fx_fmod": (_helper_fmod, _GEN_TYPES),
     "fx_clip": (_helper_clip, _GEN_TYPES),
     "fx_frexp": (_helper_frexp, _GEN_TYPES),
@@ -107,6 +166,7 @@ HELPERS = {
     "fx_idiv": (_helper_idiv, _GEN_INT_TYPES),
     "fx_imod": (_helper_imod, _GEN_INT_TYPES),
 }
+HELPER_CALLS = {"fx_lit": ("fx_pow",)}
 TRUTH_HELPERS = {"fx_any": "any", "fx_all": "all"}
 
 
@@ -326,9 +386,9 @@ def sampled_dimension(t: Type) -> str:
 
 def helper_text(body: str) -> list[str]:
     """Definitions of the fx_ helpers `body` calls (overloads for every type they take)."""
-    lines = [
-        make(t) for name, (make, types) in HELPERS.items() if f"{name}(" in body for t in types
-    ]
+    used = {name for name in HELPERS if f"{name}(" in body}
+    used |= {callee for name in used for callee in HELPER_CALLS.get(name, ())}
+    lines = [make(t) for name, (make, types) in HELPERS.items() if name in used for t in types]
     for name, reduce in TRUTH_HELPERS.items():
         if f"{name}(" in body:
             lines += _truth(name, reduce)

@@ -9,9 +9,10 @@ Where HLSL or IEEE leave a value undefined the reference defines it, and says so
 `docs/reference.md`:
 
 - `saturate(NaN)` is 0 (D3D10's rule, which the GLSL path's `fx_saturate` also follows);
-- `normalize(0)` is the zero vector (GLSL leaves it undefined; llvmpipe gives NaN);
+- `normalize(0)` is the zero vector (GLSL leaves it undefined; llvmpipe gives NaN), other
+  vectors x / length(x), NaN where a component is NaN or infinite;
 - `pow(0, 0)` is 1, `pow(0, y < 0)` is +inf, `pow(x < 0, y)` is NaN (HLSL's documented
-  result; GLSL leaves both undefined);
+  table; GLSL leaves them undefined), a NaN operand gives NaN, the rest is exp2(y * log2(x));
 - `min`/`max`/`clamp` return the other operand when one is NaN (D3D10), `sign(NaN)` is 0;
 - `refract` past the critical angle is the zero vector (as both languages define);
 - everything else is IEEE: `x / 0` is +-inf, `0 / 0`, `sqrt(-1)`, `log(-1)` are NaN,
@@ -68,10 +69,15 @@ def _abs(o: Operands) -> NDArray:
 
 
 def _pow(o: Operands) -> NDArray:
+    # HLSL's table: NaN for x < 0, 1 for y == 0 (x >= 0, pow(0, 0) included), 0 or +inf at
+    # x == 0; elsewhere its definition exp2(y * log2(x)) in IEEE arithmetic, so a NaN operand
+    # gives NaN and pow(1, +-inf) is NaN (inf * 0), as on the GLSL path.
     x, y = o.args
-    positive = np.power(np.where(x > 0, x, 1), y)
-    at_zero = np.where(y > 0, 0.0, np.where(y == 0, 1.0, np.inf))
-    return np.asarray(np.where(x > 0, positive, np.where(x == 0, at_zero, np.nan)), x.dtype)
+    regular = np.exp2(y * np.log2(np.where(x > 0, x, 1)))
+    at_zero = np.where(y > 0, 0.0, np.inf)
+    out = np.where(x > 0, regular, np.where(x == 0, at_zero, np.nan))
+    out = np.where((y == 0) & (x >= 0), 1.0, out)
+    return np.asarray(np.where(np.isnan(y), np.nan, out), x.dtype)
 
 
 def _rsqrt(x: NDArray) -> NDArray:
@@ -165,11 +171,12 @@ def _length(x: NDArray) -> NDArray:
 
 
 def _normalize(o: Operands) -> NDArray:
+    # x / length(x), HLSL's definition, except that a zero vector stays zero (what D3D9's
+    # nrm gives, 0 * rsq(0) being 0 there); NaN and infinite components give NaN.
     x = o.args[0]
-    if x.ndim == 1:
-        return np.asarray(np.where(x == 0, 0, np.sign(x)).astype(x.dtype))
-    length = _length(x)[..., None]
-    return np.asarray(np.where(length > 0, x / np.where(length > 0, length, 1), 0).astype(x.dtype))
+    length = _length(x) if x.ndim == 1 else _length(x)[..., None]
+    zero = length == 0
+    return np.asarray(np.where(zero, 0, x / np.where(zero, 1, length)).astype(x.dtype))
 
 
 def _cross(o: Operands) -> NDArray:

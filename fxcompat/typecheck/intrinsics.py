@@ -85,7 +85,9 @@ _ENTRIES = [
     _one("min", "N N", "N", "min({0}, {1})"),
     _one("max", "N N", "N", "max({0}, {1})"),
     _one("clamp", "N N N", "N", "clamp({0}, {1}, {2})"),
-    _one("pow", "T T", "T", "pow({0}, {1})"),
+    # HLSL's pow and normalize define what GLSL leaves undefined (x < 0, pow(0, 0), a zero
+    # vector): helpers in glsl/program.py give fxcompat's values, as docs/reference.md lists.
+    _one("pow", "T T", "T", "fx_pow({0}, {1})"),
     _one("fmod", "T T", "T", "fx_fmod({0}, {1})"),
     _one("atan2", "T T", "T", "atan({0}, {1})"),
     _one("step", "T T", "T", "step({0}, {1})"),
@@ -109,7 +111,7 @@ _ENTRIES = [
     _one("cross", "float3 float3", "float3", "cross({0}, {1})"),
     _one("length", "V", "S", "length({0})"),
     _one("distance", "V V", "S", "distance({0}, {1})"),
-    _one("normalize", "V", "V", "normalize({0})"),
+    _one("normalize", "V", "V", "fx_normalize({0})"),
     _one("reflect", "V V", "V", "reflect({0}, {1})"),
     _one("refract", "V V S", "V", "refract({0}, {1}, {2})"),
     _one("faceforward", "V V V", "V", "faceforward({0}, {1}, {2})"),

@@ -1,5 +1,10 @@
 #version 330 core
 
+float fx_normalize(float x) { return abs(x) > 0.0 || isnan(x) ? x / abs(x) : 0.0; }
+vec2 fx_normalize(vec2 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec2(0.0); }
+vec3 fx_normalize(vec3 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec3(0.0); }
+vec4 fx_normalize(vec4 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec4(0.0); }
+
 struct VertexShaderInput
 {
     vec4 Position;
@@ -44,13 +49,13 @@ VertexShaderOutput VertexShaderFunction(VertexShaderInput input_, vec3 Normal)
 #line 61 0
     output_.TexCoord = input_.TexCoord;
 #line 63 0
-    output_.WorldToTangentSpace[0] = (mat3x4(World) * normalize(input_.Tangent)).xyz;
+    output_.WorldToTangentSpace[0] = (mat3x4(World) * fx_normalize(input_.Tangent)).xyz;
 #line 64 0
-    output_.WorldToTangentSpace[1] = (mat3x4(World) * normalize(input_.Binormal)).xyz;
+    output_.WorldToTangentSpace[1] = (mat3x4(World) * fx_normalize(input_.Binormal)).xyz;
 #line 65 0
-    output_.WorldToTangentSpace[2] = (mat3x4(World) * normalize(input_.Normal)).xyz;
+    output_.WorldToTangentSpace[2] = (mat3x4(World) * fx_normalize(input_.Normal)).xyz;
 #line 67 0
-    output_.View = normalize(vec4(EyePosition, 1.0) - worldPosition).xyz;
+    output_.View = fx_normalize(vec4(EyePosition, 1.0) - worldPosition).xyz;
 #line 69 0
     return output_;
 }

@@ -1,5 +1,14 @@
 #version 330 core
 
+float fx_pow(float x, float y) { return isnan(x) || isnan(y) || x < 0.0 ? uintBitsToFloat(0x7fc00000u) : y == 0.0 ? 1.0 : x == 0.0 ? (y > 0.0 ? 0.0 : uintBitsToFloat(0x7f800000u)) : pow(x, y); }
+vec2 fx_pow(vec2 x, vec2 y) { return vec2(fx_pow(x.x, y.x), fx_pow(x.y, y.y)); }
+vec3 fx_pow(vec3 x, vec3 y) { return vec3(fx_pow(x.x, y.x), fx_pow(x.y, y.y), fx_pow(x.z, y.z)); }
+vec4 fx_pow(vec4 x, vec4 y) { return vec4(fx_pow(x.x, y.x), fx_pow(x.y, y.y), fx_pow(x.z, y.z), fx_pow(x.w, y.w)); }
+float fx_normalize(float x) { return abs(x) > 0.0 || isnan(x) ? x / abs(x) : 0.0; }
+vec2 fx_normalize(vec2 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec2(0.0); }
+vec3 fx_normalize(vec3 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec3(0.0); }
+vec4 fx_normalize(vec4 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec4(0.0); }
+
 struct PSInputPixelTx
 {
     vec3 PositionWS;
@@ -48,7 +57,7 @@ ColorPair ComputeLights(vec3 toEye, vec3 worldNormal, int numLights)
 #line 23 5
         vec3 toLight = -LightDirections[i];
 #line 24 5
-        vec3 halfVector = normalize(toLight + toEye);
+        vec3 halfVector = fx_normalize(toLight + toEye);
 #line 25 5
         float ndotl = dot(worldNormal, toLight);
 #line 26 5
@@ -58,7 +67,7 @@ ColorPair ComputeLights(vec3 toEye, vec3 worldNormal, int numLights)
 #line 28 5
         result.Diffuse += LightDiffuseColors[i] * vec3(max(ndotl, 0.0));
 #line 29 5
-        result.Specular += LightSpecularColors[i] * vec3(pow(max(ndoth, 0.0001), SpecularPower)) * vec3(facing);
+        result.Specular += LightSpecularColors[i] * vec3(fx_pow(max(ndoth, 0.0001), SpecularPower)) * vec3(facing);
     }
 #line 32 5
     result.Diffuse = result.Diffuse * DiffuseColor.rgb + EmissiveColor;
@@ -85,7 +94,7 @@ vec4 BasicPixelTxPS(PSInputPixelTx pin)
 #line 78 0
     vec4 color = texture(TextureSampler, pin.TexCoord) * vec4(1.0, 1.0, 1.0, pin.Diffuse.a);
 #line 79 0
-    ColorPair lights = ComputeLights(normalize(EyePosition - pin.PositionWS), normalize(pin.NormalWS), 3);
+    ColorPair lights = ComputeLights(fx_normalize(EyePosition - pin.PositionWS), fx_normalize(pin.NormalWS), 3);
 #line 80 0
     color.rgb *= lights.Diffuse;
 #line 81 0

@@ -4,6 +4,10 @@ float fx_saturate(float x) { return x > 0.0 ? min(x, 1.0) : 0.0; }
 vec2 fx_saturate(vec2 x) { return mix(vec2(0.0), min(x, vec2(1.0)), greaterThan(x, vec2(0.0))); }
 vec3 fx_saturate(vec3 x) { return mix(vec3(0.0), min(x, vec3(1.0)), greaterThan(x, vec3(0.0))); }
 vec4 fx_saturate(vec4 x) { return mix(vec4(0.0), min(x, vec4(1.0)), greaterThan(x, vec4(0.0))); }
+float fx_normalize(float x) { return abs(x) > 0.0 || isnan(x) ? x / abs(x) : 0.0; }
+vec2 fx_normalize(vec2 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec2(0.0); }
+vec3 fx_normalize(vec3 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec3(0.0); }
+vec4 fx_normalize(vec4 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec4(0.0); }
 
 struct VSInputNmTx
 {
@@ -54,7 +58,7 @@ VSOutputPixelTx BasicPixelTxVS(VSInputNmTx vin)
 #line 54 0
     vout.PositionWS = (World * vin.Position).xyz;
 #line 55 0
-    vout.NormalWS = normalize(WorldInverseTranspose * vin.Normal);
+    vout.NormalWS = fx_normalize(WorldInverseTranspose * vin.Normal);
 #line 56 0
     vout.TexCoord = vin.TexCoord;
 #line 57 0

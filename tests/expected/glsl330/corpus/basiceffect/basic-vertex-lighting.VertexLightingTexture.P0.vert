@@ -4,6 +4,14 @@ float fx_saturate(float x) { return x > 0.0 ? min(x, 1.0) : 0.0; }
 vec2 fx_saturate(vec2 x) { return mix(vec2(0.0), min(x, vec2(1.0)), greaterThan(x, vec2(0.0))); }
 vec3 fx_saturate(vec3 x) { return mix(vec3(0.0), min(x, vec3(1.0)), greaterThan(x, vec3(0.0))); }
 vec4 fx_saturate(vec4 x) { return mix(vec4(0.0), min(x, vec4(1.0)), greaterThan(x, vec4(0.0))); }
+float fx_pow(float x, float y) { return isnan(x) || isnan(y) || x < 0.0 ? uintBitsToFloat(0x7fc00000u) : y == 0.0 ? 1.0 : x == 0.0 ? (y > 0.0 ? 0.0 : uintBitsToFloat(0x7f800000u)) : pow(x, y); }
+vec2 fx_pow(vec2 x, vec2 y) { return vec2(fx_pow(x.x, y.x), fx_pow(x.y, y.y)); }
+vec3 fx_pow(vec3 x, vec3 y) { return vec3(fx_pow(x.x, y.x), fx_pow(x.y, y.y), fx_pow(x.z, y.z)); }
+vec4 fx_pow(vec4 x, vec4 y) { return vec4(fx_pow(x.x, y.x), fx_pow(x.y, y.y), fx_pow(x.z, y.z), fx_pow(x.w, y.w)); }
+float fx_normalize(float x) { return abs(x) > 0.0 || isnan(x) ? x / abs(x) : 0.0; }
+vec2 fx_normalize(vec2 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec2(0.0); }
+vec3 fx_normalize(vec3 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec3(0.0); }
+vec4 fx_normalize(vec4 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec4(0.0); }
 
 struct VSInputNmTx
 {
@@ -68,7 +76,7 @@ ColorPair ComputeLights(vec3 toEye, vec3 worldNormal, int numLights)
 #line 23 5
         vec3 toLight = -LightDirections[i];
 #line 24 5
-        vec3 halfVector = normalize(toLight + toEye);
+        vec3 halfVector = fx_normalize(toLight + toEye);
 #line 25 5
         float ndotl = dot(worldNormal, toLight);
 #line 26 5
@@ -78,7 +86,7 @@ ColorPair ComputeLights(vec3 toEye, vec3 worldNormal, int numLights)
 #line 28 5
         result.Diffuse += LightDiffuseColors[i] * vec3(max(ndotl, 0.0));
 #line 29 5
-        result.Specular += LightSpecularColors[i] * vec3(pow(max(ndoth, 0.0001), SpecularPower)) * vec3(facing);
+        result.Specular += LightSpecularColors[i] * vec3(fx_pow(max(ndoth, 0.0001), SpecularPower)) * vec3(facing);
     }
 #line 32 5
     result.Diffuse = result.Diffuse * DiffuseColor.rgb + EmissiveColor;
@@ -99,9 +107,9 @@ VSOutputTx LitTxVS(VSInputNmTx vin, int numLights)
 #line 24 0
     vec3 positionWS = (World * vin.Position).xyz;
 #line 25 0
-    vec3 normalWS = normalize(WorldInverseTranspose * vin.Normal);
+    vec3 normalWS = fx_normalize(WorldInverseTranspose * vin.Normal);
 #line 26 0
-    ColorPair lights = ComputeLights(normalize(EyePosition - positionWS), normalWS, numLights);
+    ColorPair lights = ComputeLights(fx_normalize(EyePosition - positionWS), normalWS, numLights);
 #line 27 0
     vout.Diffuse = vec4(lights.Diffuse, DiffuseColor.a);
 #line 28 0

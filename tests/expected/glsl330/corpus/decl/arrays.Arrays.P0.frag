@@ -1,13 +1,13 @@
 #version 330 core
 
-int fx_idiv(int a, int b) { return (abs(a) / abs(b)) * sign(a) * sign(b); }
-ivec2 fx_idiv(ivec2 a, ivec2 b) { return (abs(a) / abs(b)) * sign(a) * sign(b); }
-ivec3 fx_idiv(ivec3 a, ivec3 b) { return (abs(a) / abs(b)) * sign(a) * sign(b); }
-ivec4 fx_idiv(ivec4 a, ivec4 b) { return (abs(a) / abs(b)) * sign(a) * sign(b); }
-int fx_imod(int a, int b) { return (abs(a) % abs(b)) * sign(a); }
-ivec2 fx_imod(ivec2 a, ivec2 b) { return (abs(a) % abs(b)) * sign(a); }
-ivec3 fx_imod(ivec3 a, ivec3 b) { return (abs(a) % abs(b)) * sign(a); }
-ivec4 fx_imod(ivec4 a, ivec4 b) { return (abs(a) % abs(b)) * sign(a); }
+int fx_idiv(int a, int b) { int z = int(b == 0); return (abs(a) / (abs(b) + z)) * sign(a) * sign(b) - z; }
+ivec2 fx_idiv(ivec2 a, ivec2 b) { ivec2 z = ivec2(equal(b, ivec2(0))); return (abs(a) / (abs(b) + z)) * sign(a) * sign(b) - z; }
+ivec3 fx_idiv(ivec3 a, ivec3 b) { ivec3 z = ivec3(equal(b, ivec3(0))); return (abs(a) / (abs(b) + z)) * sign(a) * sign(b) - z; }
+ivec4 fx_idiv(ivec4 a, ivec4 b) { ivec4 z = ivec4(equal(b, ivec4(0))); return (abs(a) / (abs(b) + z)) * sign(a) * sign(b) - z; }
+int fx_imod(int a, int b) { int z = int(b == 0); return (abs(a) % (abs(b) + z)) * sign(a) - z; }
+ivec2 fx_imod(ivec2 a, ivec2 b) { ivec2 z = ivec2(equal(b, ivec2(0))); return (abs(a) % (abs(b) + z)) * sign(a) - z; }
+ivec3 fx_imod(ivec3 a, ivec3 b) { ivec3 z = ivec3(equal(b, ivec3(0))); return (abs(a) % (abs(b) + z)) * sign(a) - z; }
+ivec4 fx_imod(ivec4 a, ivec4 b) { ivec4 z = ivec4(equal(b, ivec4(0))); return (abs(a) % (abs(b) + z)) * sign(a) - z; }
 
 vec2 Taps[4] = vec2[4](vec2(0.0, 0.0), vec2(1.0, 0.0), vec2(0.0, 1.0), vec2(1.0, 1.0));
 

@@ -1,9 +1,13 @@
 #version 330 core
 
-int fx_imod(int a, int b) { return (abs(a) % abs(b)) * sign(a); }
-ivec2 fx_imod(ivec2 a, ivec2 b) { return (abs(a) % abs(b)) * sign(a); }
-ivec3 fx_imod(ivec3 a, ivec3 b) { return (abs(a) % abs(b)) * sign(a); }
-ivec4 fx_imod(ivec4 a, ivec4 b) { return (abs(a) % abs(b)) * sign(a); }
+float fx_normalize(float x) { return abs(x) > 0.0 || isnan(x) ? x / abs(x) : 0.0; }
+vec2 fx_normalize(vec2 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec2(0.0); }
+vec3 fx_normalize(vec3 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec3(0.0); }
+vec4 fx_normalize(vec4 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec4(0.0); }
+int fx_imod(int a, int b) { int z = int(b == 0); return (abs(a) % (abs(b) + z)) * sign(a) - z; }
+ivec2 fx_imod(ivec2 a, ivec2 b) { ivec2 z = ivec2(equal(b, ivec2(0))); return (abs(a) % (abs(b) + z)) * sign(a) - z; }
+ivec3 fx_imod(ivec3 a, ivec3 b) { ivec3 z = ivec3(equal(b, ivec3(0))); return (abs(a) % (abs(b) + z)) * sign(a) - z; }
+ivec4 fx_imod(ivec4 a, ivec4 b) { ivec4 z = ivec4(equal(b, ivec4(0))); return (abs(a) % (abs(b) + z)) * sign(a) - z; }
 
 in vec3 v_TEXCOORD0;
 in vec2 v_TEXCOORD1;
@@ -19,7 +23,7 @@ vec4 CastPS(vec3 normal, vec2 texCoord)
 #line 26 0
     bool odd = bool(fx_imod(cell, 2));
 #line 27 0
-    vec3 n = normalize(normal);
+    vec3 n = fx_normalize(normal);
 #line 28 0
     vec4 color = vec4(n * vec3(0.5) + vec3(0.5), 1.0);
 #line 29 0

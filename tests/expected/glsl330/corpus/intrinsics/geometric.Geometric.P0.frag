@@ -4,6 +4,10 @@ float fx_saturate(float x) { return x > 0.0 ? min(x, 1.0) : 0.0; }
 vec2 fx_saturate(vec2 x) { return mix(vec2(0.0), min(x, vec2(1.0)), greaterThan(x, vec2(0.0))); }
 vec3 fx_saturate(vec3 x) { return mix(vec3(0.0), min(x, vec3(1.0)), greaterThan(x, vec3(0.0))); }
 vec4 fx_saturate(vec4 x) { return mix(vec4(0.0), min(x, vec4(1.0)), greaterThan(x, vec4(0.0))); }
+float fx_normalize(float x) { return abs(x) > 0.0 || isnan(x) ? x / abs(x) : 0.0; }
+vec2 fx_normalize(vec2 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec2(0.0); }
+vec3 fx_normalize(vec3 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec3(0.0); }
+vec4 fx_normalize(vec4 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec4(0.0); }
 
 struct VSOutput
 {
@@ -25,9 +29,9 @@ layout(location = 0) out vec4 o_COLOR0;
 vec4 GeoPS(VSOutput input_)
 {
 #line 26 0
-    vec3 n = normalize(input_.Normal);
+    vec3 n = fx_normalize(input_.Normal);
 #line 27 0
-    vec3 t = normalize(input_.Tangent);
+    vec3 t = fx_normalize(input_.Tangent);
 #line 28 0
     vec3 b = cross(n, t);
 #line 29 0
@@ -35,7 +39,7 @@ vec4 GeoPS(VSOutput input_)
 #line 30 0
     float attenuation = 1.0 / (1.0 + length(toLight) + distance(LightPosition, input_.WorldPosition));
 #line 31 0
-    vec3 l = normalize(toLight);
+    vec3 l = fx_normalize(toLight);
 #line 32 0
     vec3 r = reflect(-l, n);
 #line 33 0

@@ -1,5 +1,10 @@
 #version 330 core
 
+float fx_normalize(float x) { return abs(x) > 0.0 || isnan(x) ? x / abs(x) : 0.0; }
+vec2 fx_normalize(vec2 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec2(0.0); }
+vec3 fx_normalize(vec3 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec3(0.0); }
+vec4 fx_normalize(vec4 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec4(0.0); }
+
 in vec3 v_TEXCOORD0;
 in float v_TEXCOORD1;
 layout(location = 0) out vec4 o_COLOR0;
@@ -8,7 +13,7 @@ layout(location = 0) out vec4 o_COLOR0;
 vec4 MatrixFnPS(vec3 normal, float det)
 {
 #line 17 0
-    vec3 n = normalize(normal) * vec3(sign(det));
+    vec3 n = fx_normalize(normal) * vec3(sign(det));
 #line 18 0
     return vec4(n * vec3(0.5) + vec3(0.5), 1.0);
 }

@@ -1,5 +1,10 @@
 #version 330 core
 
+float fx_normalize(float x) { return abs(x) > 0.0 || isnan(x) ? x / abs(x) : 0.0; }
+vec2 fx_normalize(vec2 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec2(0.0); }
+vec3 fx_normalize(vec3 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec3(0.0); }
+vec4 fx_normalize(vec4 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec4(0.0); }
+
 in vec3 v_TEXCOORD0;
 in vec3 v_TEXCOORD1;
 layout(location = 0) out vec4 o_COLOR0;
@@ -8,7 +13,7 @@ layout(location = 0) out vec4 o_COLOR0;
 vec4 MulPS(vec3 normal, vec3 extra)
 {
 #line 36 0
-    return vec4(normalize(normal) * vec3(0.5) + vec3(0.5), fract(extra.x));
+    return vec4(fx_normalize(normal) * vec3(0.5) + vec3(0.5), fract(extra.x));
 }
 
 void main()

@@ -4,6 +4,10 @@ float fx_saturate(float x) { return x > 0.0 ? min(x, 1.0) : 0.0; }
 vec2 fx_saturate(vec2 x) { return mix(vec2(0.0), min(x, vec2(1.0)), greaterThan(x, vec2(0.0))); }
 vec3 fx_saturate(vec3 x) { return mix(vec3(0.0), min(x, vec3(1.0)), greaterThan(x, vec3(0.0))); }
 vec4 fx_saturate(vec4 x) { return mix(vec4(0.0), min(x, vec4(1.0)), greaterThan(x, vec4(0.0))); }
+float fx_normalize(float x) { return abs(x) > 0.0 || isnan(x) ? x / abs(x) : 0.0; }
+vec2 fx_normalize(vec2 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec2(0.0); }
+vec3 fx_normalize(vec3 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec3(0.0); }
+vec4 fx_normalize(vec4 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec4(0.0); }
 
 struct InstanceInput
 {
@@ -37,11 +41,11 @@ InstanceOutput InstancedVS(InstanceInput input_)
 #line 32 0
     vec4 worldPosition = world * input_.Position;
 #line 33 0
-    vec3 worldNormal = normalize(mat3(world) * input_.Normal);
+    vec3 worldNormal = fx_normalize(mat3(world) * input_.Normal);
 #line 34 0
     output_.Position = ViewProjection * worldPosition;
 #line 35 0
-    float diffuse = fx_saturate(dot(worldNormal, -normalize(LightDirection)));
+    float diffuse = fx_saturate(dot(worldNormal, -fx_normalize(LightDirection)));
 #line 36 0
     output_.Color = vec4(input_.Color.rgb * vec3(0.2 + 0.8 * diffuse), input_.Color.a);
 #line 37 0

@@ -1,5 +1,10 @@
 #version 330 core
 
+float fx_normalize(float x) { return abs(x) > 0.0 || isnan(x) ? x / abs(x) : 0.0; }
+vec2 fx_normalize(vec2 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec2(0.0); }
+vec3 fx_normalize(vec3 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec3(0.0); }
+vec4 fx_normalize(vec4 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec4(0.0); }
+
 struct VSOutput
 {
     vec4 Position;
@@ -18,9 +23,9 @@ layout(location = 0) out vec4 o_COLOR0;
 vec4 CubePS(VSOutput input_)
 {
 #line 34 0
-    vec3 view = normalize(input_.WorldPosition - EyePosition);
+    vec3 view = fx_normalize(input_.WorldPosition - EyePosition);
 #line 35 0
-    vec3 direction = reflect(view, normalize(input_.Normal));
+    vec3 direction = reflect(view, fx_normalize(input_.Normal));
 #line 36 0
     return texture(fx_Environment_CubeSampler, direction);
 }

@@ -1,5 +1,10 @@
 #version 330 core
 
+float fx_normalize(float x) { return abs(x) > 0.0 || isnan(x) ? x / abs(x) : 0.0; }
+vec2 fx_normalize(vec2 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec2(0.0); }
+vec3 fx_normalize(vec3 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec3(0.0); }
+vec4 fx_normalize(vec4 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec4(0.0); }
+
 uniform sampler2D GenericSampler;
 uniform sampler2D RampSampler;
 uniform sampler2D AlbedoSampler;
@@ -19,7 +24,7 @@ vec4 TexturePS(vec3 texCoord)
 #line 34 0
     vec4 volume = texture(VolumeSampler, texCoord);
 #line 35 0
-    vec4 reflection = texture(EnvironmentSampler, normalize(texCoord * vec3(2.0) - vec3(1.0)));
+    vec4 reflection = texture(EnvironmentSampler, fx_normalize(texCoord * vec3(2.0) - vec3(1.0)));
 #line 36 0
     return albedo * ramp + volume * vec4(0.25) + reflection * vec4(0.25);
 }

@@ -4,6 +4,10 @@ float fx_saturate(float x) { return x > 0.0 ? min(x, 1.0) : 0.0; }
 vec2 fx_saturate(vec2 x) { return mix(vec2(0.0), min(x, vec2(1.0)), greaterThan(x, vec2(0.0))); }
 vec3 fx_saturate(vec3 x) { return mix(vec3(0.0), min(x, vec3(1.0)), greaterThan(x, vec3(0.0))); }
 vec4 fx_saturate(vec4 x) { return mix(vec4(0.0), min(x, vec4(1.0)), greaterThan(x, vec4(0.0))); }
+float fx_normalize(float x) { return abs(x) > 0.0 || isnan(x) ? x / abs(x) : 0.0; }
+vec2 fx_normalize(vec2 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec2(0.0); }
+vec3 fx_normalize(vec3 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec3(0.0); }
+vec4 fx_normalize(vec4 v) { return dot(v, v) > 0.0 || isnan(dot(v, v)) ? normalize(v) : vec4(0.0); }
 
 struct Surface
 {
@@ -55,11 +59,11 @@ vec4 NestedPS(vec3 normal)
 #line 45 0
     input_.Lights[0].Radiance = vec3(1.0, 1.0, 1.0);
 #line 46 0
-    input_.Lights[1].Direction = normalize(vec3(1.0, 0.0, -1.0));
+    input_.Lights[1].Direction = fx_normalize(vec3(1.0, 0.0, -1.0));
 #line 47 0
     input_.Lights[1].Radiance = vec3(0.2, 0.2, 0.4);
 #line 48 0
-    input_.Normal = normalize(normal);
+    input_.Normal = fx_normalize(normal);
 #line 49 0
     return vec4(ShadeAll(input_), 1.0);
 }

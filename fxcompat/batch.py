@@ -1,0 +1,715 @@
+"""Batch work over a folder: `fxcompat translate DIR -o OUT` and `fxcompat render SCENES_DIR
+-o OUT`, and the process pool `fxcompat check` shares.
+
+Every `.fx` file (translate) or `.toml` scene (render) under the folder is one task; hidden
+files and folders and the output folder are skipped. This process prepares each task (finds
+its includes, hashes its inputs, reads its cache entry: `prepare`) and hands what is not
+cached to `--jobs` worker processes (`run_tasks`; with one job it works itself), each
+resolving includes from the file's own folder and the `-I` directories. Workers come from a
+fork server started before any GL context exists, so each worker makes its own context on its
+first scene; none is ever shared across a fork. A worker writes its task's outputs, each whole
+or not at all: a translation as the folder `OUT/<path>/` (the files of `fxcompat translate FX
+-o`), a render as `OUT/<path>.png` (or `.npy`). A file that fails gets no output (what its last
+recorded run wrote is removed) and its summary row names the first error; it never stops the
+batch, and neither does a worker that dies.
+
+Results are cached in `OUT/.fxcompat-cache` (see `fxcompat.cache`): a rerun redoes only what
+changed or is missing, and `force` ignores the cache. Progress is a bar on a terminal and one
+line per file otherwise; the summary table (file, techniques, passes, result, first error,
+time) is printed and written as `OUT/summary.json` and `OUT/summary.md`.
+"""
+
+from __future__ import annotations
+
+import json
+import multiprocessing
+import os
+import signal
+import sys
+import time
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence, Sized
+from concurrent.futures import Future, ProcessPoolExecutor, as_completed
+from concurrent.futures.process import BrokenProcessPool
+from dataclasses import asdict, dataclass, field, replace
+from pathlib import Path
+from typing import IO, Any, TypeVar
+
+from fxcompat.cache import OutputCache, cache_key, effect_inputs, scene_inputs
+from fxcompat.compiler import CompiledEffect, compile_effect
+from fxcompat.diagnostics import Code, Diagnostic, FxError, Severity
+from fxcompat.files import (
+    remove_output,
+    remove_temporaries,
+    write_bytes_atomically,
+    write_text_atomically,
+    write_tree_atomically,
+)
+from fxcompat.outputs import image_bytes, output_format, translation_files
+
+T = TypeVar("T")
+R = TypeVar("R")
+
+ERROR_WIDTH = 72  # first-error column of the printed table; the files keep the whole line
+
+# ---- tasks and their results ------------------------------------------------------------------
+
+
+@dataclass(frozen=True, slots=True)
+class Options:
+    # What every task of a batch shares: preprocessor defines and include directories (-D,
+    # -I; scenes bring their own), the D3D9 half-pixel offset, and whether to ignore the cache.
+    defines: Mapping[str, str] = field(default_factory=dict)
+    include_dirs: tuple[Path, ...] = ()
+    half_pixel_offset: bool = False
+    force: bool = False
+
+    def key_options(self, command: str) -> dict[str, Any]:
+        """The options that change a task's output, as the cache key holds them."""
+        if command == "render":  # a scene gives its own defines and include directories
+            return {"half_pixel_offset": self.half_pixel_offset}
+        return {
+            "defines": sorted(self.defines.items()),
+            "include_dirs": [str(d) for d in self.include_dirs],
+            "half_pixel_offset": self.half_pixel_offset,
+        }
+
+
+@dataclass(frozen=True, slots=True)
+class Task:
+    # One file of a batch: `command` ("translate" or "render") on root / file (a POSIX path
+    # under root), writing under `out`. `prepare` fills in the cache key and the output (for
+    # a translation the folder OUT/<file>, for a render the image OUT/<file stem>.png|.npy).
+    command: str
+    root: Path
+    file: str
+    out: Path
+    options: Options
+    key: str = ""
+    output: str = ""
+
+
+@dataclass(frozen=True, slots=True)
+class FileResult:
+    # One summary row. ok: the file translated or rendered (now or in the cached run);
+    # first_error: the first error's line (file(line,col): error CODE: message); outputs:
+    # what it wrote, under the output folder; diagnostics: errors then warnings, as
+    # `Diagnostic.record()` gives them; seconds: this run's time for the file.
+    file: str
+    ok: bool
+    cached: bool = False
+    techniques: int = 0
+    passes: int = 0
+    first_error: str | None = None
+    seconds: float = 0.0
+    outputs: tuple[str, ...] = ()
+    diagnostics: tuple[dict[str, Any], ...] = ()
+
+    @property
+    def result(self) -> str:
+        """'ok', 'cached' (ok in the cached run) or 'error' (now or cached)."""
+        if not self.ok:
+            return "error"
+        return "cached" if self.cached else "ok"
+
+    def row(self) -> dict[str, Any]:
+        """The row as summary.json holds it."""
+        data = asdict(self)
+        data["result"] = self.result
+        data["seconds"] = round(self.seconds, 4)
+        data["outputs"] = list(self.outputs)
+        data["diagnostics"] = list(self.diagnostics)
+        return data
+
+
+def prepare(task: Task) -> Task | FileResult:
+    """In the batch process: the task with its cache key, or its row if there is nothing to
+    do (cached, or a scene file that cannot be read). Cheap: it preprocesses, hashes inputs
+    and reads one cache entry, so a folder that has not changed never starts a pool."""
+    return _timed(_PREPARE[task.command], task)
+
+
+def run_task(task: Task) -> FileResult:
+    """In a worker: translate or render a prepared task, write its outputs and cache entry."""
+    return _timed(_RUN[task.command], task)
+
+
+def _timed(step: Callable[[Task], T], task: Task) -> T | FileResult:
+    """`step(task)`, timed if it gives a row; the file's own errors and fxcompat's bugs
+    become a failed row (this file fails, the batch goes on), never an exception."""
+    start = time.perf_counter()
+    try:
+        done: T | FileResult = step(task)
+    except FxError as exc:
+        done = _failed(task.file, exc.diagnostics)
+    except OSError as exc:  # a file that vanished while the batch ran, a full disk, ...
+        where = f" {exc.filename!r}" if exc.filename else ""
+        message = f"cannot read or write{where}: {exc.strerror or exc}"
+        done = FileResult(task.file, ok=False, first_error=message)
+    except Exception as exc:
+        message = f"internal error in fxcompat ({type(exc).__name__}: {exc}); please report it"
+        done = FileResult(task.file, ok=False, first_error=f"error {Code.INTERNAL}: {message}")
+    if isinstance(done, FileResult):
+        return replace(done, seconds=time.perf_counter() - start)
+    return done
+
+
+def _prepare_translate(task: Task) -> Task | FileResult:
+    options = task.options
+    inputs = effect_inputs(task.root / task.file, options.defines, options.include_dirs)
+    key = cache_key(task.command, options.key_options(task.command), inputs)
+    return _cached(replace(task, key=key, output=task.file))
+
+
+def _prepare_render(task: Task) -> Task | FileResult:
+    from fxcompat.scene_file import load_scene
+
+    path = task.root / task.file
+    try:
+        scene = load_scene(path)
+    except FxError:  # not cached (there is nothing to key it on); it takes no time
+        _remove_outputs(task)
+        raise
+    output = Path(task.file).with_suffix(f".{output_format(scene.format, path)}").as_posix()
+    key = cache_key(task.command, task.options.key_options("render"), scene_inputs(path, scene))
+    return _cached(replace(task, key=key, output=output))
+
+
+def _cached(task: Task) -> Task | FileResult:
+    if task.options.force:
+        return task
+    row = OutputCache(task.out).lookup(task.file, task.key)
+    return task if row is None else _from_cache(row)
+
+
+def _translate(task: Task) -> FileResult:
+    path, options = task.root / task.file, task.options
+    warnings: list[Diagnostic] = []
+    try:
+        compiled = compile_effect(
+            path,
+            defines=options.defines,
+            include_dirs=options.include_dirs,
+            half_pixel_offset=options.half_pixel_offset,
+            warnings=warnings,
+        )
+    except FxError as exc:
+        _remove_outputs(task)
+        return _store(task, _failed(task.file, (*exc.diagnostics, *warnings)))
+    files = {name: text.encode("utf-8") for name, text in translation_files(compiled).items()}
+    write_tree_atomically(task.out / task.output, files)
+    outputs = tuple(f"{task.output}/{name}" for name in files)
+    _remove_outputs(task, keep=outputs)
+    return _store(task, _succeeded(task.file, compiled, compiled.warnings, outputs))
+
+
+def _render(task: Task) -> FileResult:
+    from fxcompat.scene import bind_effect, compile_scene, draw_scene, load_content
+    from fxcompat.scene_file import load_scene
+
+    scene = load_scene(task.root / task.file)
+    try:
+        compiled = compile_scene(scene, half_pixel_offset=task.options.half_pixel_offset)
+        content = load_content(scene)
+        effect = bind_effect(scene, compiled, content, _worker_context())
+        npy = task.output.endswith(".npy")
+        image = draw_scene(scene, effect, content, float32=npy)
+    except FxError as exc:
+        _remove_outputs(task)
+        return _store(task, _failed(task.file, exc.diagnostics))
+    (task.out / task.output).parent.mkdir(parents=True, exist_ok=True)
+    write_bytes_atomically(task.out / task.output, image_bytes(image, "npy" if npy else "png"))
+    warnings = _unique([*effect.warnings, *content.warnings])
+    _remove_outputs(task, keep=(task.output,))  # an image of the format the scene had before
+    return _store(task, _succeeded(task.file, compiled, warnings, (task.output,)))
+
+
+_PREPARE: dict[str, Callable[[Task], Task | FileResult]] = {
+    "translate": _prepare_translate,
+    "render": _prepare_render,
+}
+_RUN: dict[str, Callable[[Task], FileResult]] = {"translate": _translate, "render": _render}
+
+
+def _store(task: Task, result: FileResult) -> FileResult:
+    """Record the result in the cache, after its outputs are whole."""
+    OutputCache(task.out).store(task.file, task.key, result.row(), result.outputs)
+    return result
+
+
+def _remove_outputs(task: Task, keep: Sequence[str] = ()) -> None:
+    """Remove what this file's last recorded run wrote, but for `keep` (what this run wrote):
+    a file that fails leaves no output, not an old one. Only recorded outputs go; nothing else
+    in the folder is touched."""
+    depth = len(Path(task.file).parts)  # a translation's files: remove its folder
+
+    def top(output: str) -> tuple[str, ...]:
+        return tuple(output.split("/")[:depth])
+
+    kept = {top(output) for output in keep}
+    for old in {top(output) for output in OutputCache(task.out).previous_outputs(task.file)}:
+        if old not in kept:
+            remove_output(task.out.joinpath(*old))
+
+
+def _succeeded(
+    file: str, compiled: CompiledEffect, warnings: Sequence[Diagnostic], outputs: tuple[str, ...]
+) -> FileResult:
+    techniques = compiled.model.techniques
+    return FileResult(
+        file,
+        ok=True,
+        techniques=len(techniques),
+        passes=sum(len(t.passes) for t in techniques),
+        outputs=outputs,
+        diagnostics=tuple(d.record() for d in warnings if d.severity is Severity.WARNING),
+    )
+
+
+def _failed(file: str, diagnostics: Sequence[Diagnostic]) -> FileResult:
+    errors = [d for d in diagnostics if d.severity is Severity.ERROR]
+    first = (errors or list(diagnostics))[0].render(snippet=False) if diagnostics else None
+    ordered = [*errors, *(d for d in diagnostics if d.severity is not Severity.ERROR)]
+    return FileResult(
+        file, ok=False, first_error=first, diagnostics=tuple(d.record() for d in ordered)
+    )
+
+
+def _from_cache(row: Mapping[str, Any]) -> FileResult:
+    return FileResult(
+        file=row["file"],
+        ok=bool(row["ok"]),
+        cached=True,
+        techniques=int(row["techniques"]),
+        passes=int(row["passes"]),
+        first_error=row["first_error"],
+        outputs=tuple(row["outputs"]),
+        diagnostics=tuple(row["diagnostics"]),
+    )
+
+
+def _unique(diagnostics: Sequence[Diagnostic]) -> list[Diagnostic]:
+    return list(dict.fromkeys(diagnostics))
+
+
+# ---- the process pool -------------------------------------------------------------------------
+
+_IN_WORKER = False
+
+
+def _start_worker() -> None:
+    """Pool worker set-up: Ctrl-C goes to the batch process, which stops handing out files
+    while the workers finish the one each has (whole); the GL context is made here, later."""
+    global _IN_WORKER
+    _IN_WORKER = True
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def _worker_context() -> Any:
+    """The context a scene draws on: the worker's own (made on its first scene), with GL
+    objects freed as the scene's effect goes; in this process, the shared one as it is."""
+    from fxcompat.runtime import shared_context
+
+    ctx = shared_context()
+    if _IN_WORKER:
+        ctx.gc_mode = "auto"
+    return ctx
+
+
+def default_jobs() -> int:
+    """The number of cores this process may run on."""
+    if hasattr(os, "sched_getaffinity"):
+        return max(1, len(os.sched_getaffinity(0)))
+    return max(1, os.cpu_count() or 1)
+
+
+def _pool_context() -> Any:
+    """A fork server where there is one (workers fork from a clean process that has imported
+    fxcompat and made no GL context), else spawn; never a fork of this process."""
+    if "forkserver" in multiprocessing.get_all_start_methods():
+        context = multiprocessing.get_context("forkserver")
+        context.set_forkserver_preload(["fxcompat.batch", "fxcompat.checking"])
+        return context
+    return multiprocessing.get_context("spawn")
+
+
+def run_tasks(
+    function: Callable[[T], R],
+    tasks: Iterable[T],
+    jobs: int,
+    crashed: Callable[[T], R],
+    on_result: Callable[[int, R], None] | None = None,
+) -> list[R]:
+    """`function` of every task, in task order, on `jobs` worker processes (in this process
+    for one job or one task). `on_result(index, result)` is called as each one finishes.
+    `tasks` is consumed lazily: each is handed to a worker as soon as it is taken, so the
+    caller can still be preparing the next ones, and no worker starts if there is none.
+
+    A worker that dies takes its files down with it; they are done again, one at a time in a
+    fresh pool, and the one that kills a worker then gets `crashed(task)`. On Ctrl-C
+    (KeyboardInterrupt) no new task starts, the running ones finish, and it is re-raised.
+    `function` must be a module-level function and tasks and results picklable; as with any
+    pool that does not fork, a script that calls this must guard its entry point with
+    `if __name__ == "__main__":`.
+
+    Raises:
+        FxError: if no worker process can be started at all.
+    """
+    report = on_result or (lambda index, result: None)
+    if jobs <= 1 or (isinstance(tasks, Sized) and len(tasks) <= 1):
+        done = []
+        for index, task in enumerate(tasks):
+            done.append(function(task))
+            report(index, done[-1])
+        return done
+    results: dict[int, R] = {}
+    taken: list[T] = []
+    pending = _pool_round(function, _numbered(tasks, taken), jobs, False, results, report)
+    while pending:  # after a worker died: one at a time, to find the file that kills it
+        numbered = ((index, taken[index]) for index in pending)
+        pending = _pool_round(function, numbered, 1, True, results, report)
+        if pending:
+            results[pending[0]] = crashed(taken[pending[0]])
+            report(pending[0], results[pending[0]])
+            pending = pending[1:]
+    return [results[i] for i in range(len(taken))]
+
+
+def _numbered(tasks: Iterable[T], taken: list[T]) -> Iterator[tuple[int, T]]:
+    """(index, task) for each task, kept in `taken` as it is taken."""
+    for task in tasks:
+        taken.append(task)
+        yield len(taken) - 1, task
+
+
+def _pool_round(
+    function: Callable[[T], R],
+    numbered: Iterable[tuple[int, T]],
+    workers: int,
+    one_at_a_time: bool,
+    results: dict[int, R],
+    report: Callable[[int, R], None],
+) -> list[int]:
+    """Run the numbered tasks on a new pool; returns those left undone because a worker died.
+    One at a time, the pool is first checked to start at all (else FxError)."""
+    pool = ProcessPoolExecutor(workers, mp_context=_pool_context(), initializer=_start_worker)
+    left: list[int] = []
+    try:
+        if one_at_a_time:
+            _check_pool_starts(pool)
+            order = list(numbered)
+            for position, (index, task) in enumerate(order):
+                if not _collect(pool.submit(function, task), index, results, report):
+                    left = [i for i, _ in order[position:]]
+                    break
+        else:
+            futures = {pool.submit(function, task): index for index, task in numbered}
+            for future in as_completed(futures):
+                if not _collect(future, futures[future], results, report):
+                    left.append(futures[future])
+    except BaseException:
+        pool.shutdown(wait=True, cancel_futures=True)
+        raise
+    pool.shutdown(wait=True, cancel_futures=True)
+    return sorted(left)
+
+
+def _nothing() -> None:
+    """A task that does nothing: does a worker start at all?"""
+
+
+def _check_pool_starts(pool: ProcessPoolExecutor) -> None:
+    try:
+        pool.submit(_nothing).result()
+    except BrokenProcessPool:
+        raise FxError.at(
+            Code.OPTION,
+            "the worker processes die as they start (see the messages above); "
+            "run with --jobs 1 to work in this process",
+        ) from None
+
+
+def _collect(
+    future: Future[R], index: int, results: dict[int, R], report: Callable[[int, R], None]
+) -> bool:
+    """Record a finished future's result; False if its worker died first."""
+    try:
+        results[index] = future.result()
+    except BrokenProcessPool:
+        return False
+    report(index, results[index])
+    return True
+
+
+def _crashed(task: Task) -> FileResult:
+    return FileResult(
+        task.file,
+        ok=False,
+        first_error="the worker process died while working on this file (a crash in the "
+        "OpenGL driver, or it was killed); the rest of the batch went on",
+    )
+
+
+# ---- discovery --------------------------------------------------------------------------------
+
+
+def find_files(root: Path, suffix: str, skip: Path | None = None) -> list[str]:
+    """The files under `root` whose name ends in `suffix` (any case), as sorted POSIX paths
+    relative to it; hidden files and folders and the folder `skip` (the output) are left out."""
+    skipped = skip.resolve() if skip is not None else None
+    found = []
+    for parent, folders, names in os.walk(root):
+        here = Path(parent)
+        folders[:] = [
+            f for f in folders if not f.startswith(".") and (here / f).resolve() != skipped
+        ]
+        for name in names:
+            if name.lower().endswith(suffix) and not name.startswith("."):
+                found.append((here / name).relative_to(root).as_posix())
+    return sorted(found)
+
+
+# ---- a batch ----------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True, slots=True)
+class Batch:
+    # A finished batch: its command, folders, worker count, one row per file (in file order)
+    # and its wall time in seconds.
+    command: str
+    root: Path
+    out: Path
+    jobs: int
+    rows: tuple[FileResult, ...]
+    seconds: float
+
+    @property
+    def ok(self) -> bool:
+        return all(r.ok for r in self.rows)
+
+
+def batch_files(command: str, root: Path, out: Path) -> list[str]:
+    """The files a batch of `command` does under `root`: `.fx` for translate, `.toml` for
+    render; FxError if `root` is not a folder or holds none."""
+    suffix = ".fx" if command == "translate" else ".toml"
+    if not root.is_dir():
+        raise FxError.at(Code.OPTION, f"{str(root)!r} is not a folder")
+    files = find_files(root, suffix, skip=out)
+    if not files:
+        raise FxError.at(Code.OPTION, f"there is no {suffix} file under {str(root)!r}")
+    return files
+
+
+def run_batch(
+    command: str,
+    root: Path,
+    out: Path,
+    options: Options,
+    jobs: int,
+    on_result: Callable[[int, FileResult], None] | None = None,
+    files: Sequence[str] | None = None,
+) -> Batch:
+    """Translate every `.fx` (command "translate") or render every `.toml` scene ("render")
+    under `root` (or the `files` of `batch_files`) into `out`, and write `out/summary.json`
+    and `out/summary.md`.
+
+    Raises:
+        FxError: if `root` is not a folder or holds no such file, or `out` cannot be made.
+        KeyboardInterrupt: when interrupted; what was finished stays finished and cached.
+    """
+    files = batch_files(command, root, out) if files is None else files
+    if out.resolve() == root.resolve() or out.resolve() in root.resolve().parents:
+        raise FxError.at(
+            Code.OPTION,
+            f"the output folder {str(out)!r} holds the input folder {str(root)!r}: the outputs "
+            "would land among the inputs; give a folder of its own (inside it is fine)",
+        )
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        reason = exc.strerror or type(exc).__name__
+        raise FxError.at(
+            Code.OPTION, f"cannot make the output folder {str(out)!r}: {reason}"
+        ) from None
+    remove_temporaries(out)  # what a killed run was writing
+    start = time.perf_counter()
+    report = on_result or (lambda index, row: None)
+    rows: dict[int, FileResult] = {}
+    todo: list[int] = []  # the index in `files` of each task handed to the pool
+
+    def prepared() -> Iterator[Task]:
+        for index, file in enumerate(files):
+            task = prepare(Task(command, root, file, out, options))
+            if isinstance(task, FileResult):
+                rows[index] = task
+                report(index, task)
+            else:
+                todo.append(index)
+                yield task
+
+    def done(position: int, row: FileResult) -> None:
+        report(todo[position], row)
+
+    workers = min(jobs, len(files))
+    results = run_tasks(run_task, prepared(), workers, _crashed, done)
+    rows.update(zip(todo, results, strict=True))
+    remove_temporaries(out)  # what workers killed with a dead one were writing
+    ordered = tuple(rows[i] for i in range(len(files)))
+    batch = Batch(command, root, out, jobs, ordered, time.perf_counter() - start)
+    write_summaries(batch)
+    return batch
+
+
+def write_summaries(batch: Batch) -> None:
+    text = json.dumps(summary_json(batch), indent=2) + "\n"
+    write_text_atomically(batch.out / "summary.json", text)
+    write_text_atomically(batch.out / "summary.md", summary_markdown(batch))
+
+
+def totals(batch: Batch) -> dict[str, int]:
+    rows = batch.rows
+    return {
+        "files": len(rows),
+        "ok": sum(r.ok for r in rows),
+        "failed": sum(not r.ok for r in rows),
+        "cached": sum(r.cached for r in rows),
+    }
+
+
+def summary_json(batch: Batch) -> dict[str, Any]:
+    from fxcompat import __version__
+
+    return {
+        "fxcompat": __version__,
+        "command": batch.command,
+        "input": str(batch.root),
+        "output": str(batch.out),
+        "jobs": batch.jobs,
+        "seconds": round(batch.seconds, 4),
+        "totals": totals(batch),
+        "files": [r.row() for r in batch.rows],
+    }
+
+
+def _columns(row: FileResult, root: Path) -> list[str]:
+    """A row of the tables, the first error's paths made relative to the input folder."""
+    error = _relative(row.first_error or "", root)
+    return [
+        row.file,
+        str(row.techniques),
+        str(row.passes),
+        row.result + (" (cached)" if row.cached and not row.ok else ""),
+        error,
+        _duration(row.seconds),
+    ]
+
+
+HEADER = ["file", "techniques", "passes", "result", "first error", "time"]
+_RIGHT = {1, 2, 5}  # the columns of numbers
+
+
+def summary_markdown(batch: Batch) -> str:
+    def cell(text: str) -> str:
+        return text.replace("|", "\\|")
+
+    count = totals(batch)
+    lines = [
+        f"# fxcompat {batch.command}: {batch.root}",
+        "",
+        f"{_totals_line(batch, count)}",
+        "",
+        "| " + " | ".join(HEADER) + " |",
+        "|" + "|".join("---:" if i in _RIGHT else "---" for i in range(len(HEADER))) + "|",
+    ]
+    for row in batch.rows:
+        lines.append("| " + " | ".join(cell(c) for c in _columns(row, batch.root)) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def summary_table(batch: Batch) -> str:
+    """The summary as aligned text, with long first errors cut to `ERROR_WIDTH`."""
+    table = [HEADER] + [_columns(r, batch.root) for r in batch.rows]
+    for cells in table[1:]:
+        if len(cells[4]) > ERROR_WIDTH:
+            cells[4] = cells[4][: ERROR_WIDTH - 3] + "..."
+    widths = [max(len(cells[i]) for cells in table) for i in range(len(HEADER))]
+    lines = [
+        "  ".join(
+            c.rjust(widths[i]) if i in _RIGHT else c.ljust(widths[i]) for i, c in enumerate(cells)
+        ).rstrip()
+        for cells in table
+    ]
+    return "\n".join(lines) + "\n\n" + _totals_line(batch, totals(batch)) + "\n"
+
+
+def _totals_line(batch: Batch, count: Mapping[str, int]) -> str:
+    verb = "translated" if batch.command == "translate" else "rendered"
+    jobs = f"{batch.jobs} {'job' if batch.jobs == 1 else 'jobs'}"
+    return (
+        f"{count['files']} files: {count['ok']} {verb}, {count['failed']} failed; "
+        f"{count['cached']} from the cache; {batch.seconds:.2f} s with {jobs}"
+    )
+
+
+def _relative(text: str, root: Path) -> str:
+    """`text` with the paths under `root` made relative to it, for the tables."""
+    return text.replace(f"{root}{os.sep}", "")
+
+
+def _duration(seconds: float) -> str:
+    return f"{seconds * 1000:.0f} ms" if seconds < 10 else f"{seconds:.1f} s"
+
+
+# ---- progress ---------------------------------------------------------------------------------
+
+
+class Progress:
+    """Progress on `stream`: a tqdm bar when it is a terminal (failures printed above it),
+    else one line per finished file, `[ 3/40] ok     lab3/water.fx  12 ms`."""
+
+    def __init__(
+        self, total: int, root: Path, stream: IO[str] | None = None, label: str = ""
+    ) -> None:
+        self.total, self.done, self.root = total, 0, root
+        self.stream = stream or sys.stdout
+        self.bar: Any = None
+        if self.stream.isatty():
+            from tqdm import tqdm
+
+            self.bar = tqdm(total=total, file=self.stream, unit="file", desc=label, leave=False)
+
+    def __call__(self, index: int, row: FileResult) -> None:
+        self.done += 1
+        width, error = len(str(self.total)), row.first_error or ""
+        line = f"[{self.done:>{width}}/{self.total}] {row.result:<6} {row.file}"
+        line += f"  {_duration(row.seconds)}" if row.ok else f": {_relative(error, self.root)}"
+        if self.bar is None:
+            print(line, file=self.stream, flush=True)
+            return
+        if not row.ok:
+            self.bar.write(line, file=self.stream)
+        self.bar.update(1)
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+
+
+def run_folder(command: str, root: Path, out: Path, options: Options, jobs: int | None) -> int:
+    """What the CLI runs for a folder: the batch with progress, then the summary table;
+    exit status 0 if every file succeeded, 1 if any failed, 130 when interrupted."""
+    files = batch_files(command, root, out)
+    progress = Progress(len(files), root, label=command)
+    try:
+        batch = run_batch(command, root, out, options, jobs or default_jobs(), progress, files)
+    except KeyboardInterrupt:
+        progress.close()
+        print(
+            "interrupted: the files finished are written and cached; run the same command "
+            "again to do the rest",
+            file=sys.stderr,
+        )
+        return 130
+    progress.close()
+    print(summary_table(batch), end="")
+    print(f"summary: {out / 'summary.md'}, {out / 'summary.json'}")
+    return 0 if batch.ok else 1

@@ -1,0 +1,252 @@
+"""`fxcompat check FX...|DIR`: what a student runs before handing an effect in. Every effect
+(a folder stands for the `.fx` files under it) goes through the front end, the semantic
+checks and the translation, and the GLSL of every pass of every technique is compiled and
+linked by the OpenGL driver; nothing is rendered or written.
+
+Every diagnostic is shown fxc-style, `file.fx(12,9): error X3004: ...`, with the source line and
+a caret; the errors of the stage that failed come first, then the warnings of the stages that
+ran. When no GL context can be made, that is said once and the rest is still checked (the
+passes are then "not compiled"). The exit status is 0 when no file has an error (warnings are
+allowed) and 1 otherwise. `--json` prints one object instead (see docs/batch.md).
+Files are checked in the pool of `fxcompat.batch`, one file per task, in input order.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from fxcompat.batch import default_jobs, find_files, run_tasks
+from fxcompat.compiler import compile_effect
+from fxcompat.diagnostics import Code, Diagnostic, DiagnosticSink, FxError, Severity
+
+COMPILED, REJECTED, NOT_COMPILED = "compiled", "rejected", "not compiled"
+
+
+@dataclass(frozen=True, slots=True)
+class CheckTask:
+    # One effect to check: its path as the user should see it, and the preprocessor options.
+    path: Path
+    defines: Mapping[str, str] = field(default_factory=dict)
+    include_dirs: tuple[Path, ...] = ()
+
+
+@dataclass(frozen=True, slots=True)
+class FileCheck:
+    # What checking one effect found. techniques: (name, ((pass, glsl status), ...)) for an
+    # effect that got as far as its effect model (empty otherwise); diagnostics: errors first,
+    # as `Diagnostic.record()` gives them, and `rendered` the same with source line and caret;
+    # gl: the driver's name, or why there was no GL context (gl_error).
+    file: str
+    ok: bool
+    techniques: tuple[tuple[str, tuple[tuple[str, str], ...]], ...] = ()
+    diagnostics: tuple[dict[str, Any], ...] = ()
+    rendered: tuple[str, ...] = ()
+    gl: str | None = None
+    gl_error: str | None = None
+
+    def count(self, severity: Severity) -> int:
+        return sum(d["severity"] == severity.value for d in self.diagnostics)
+
+
+_GL: tuple[Any, str | None, str | None] | None = None  # (context, renderer, why none)
+
+
+def gl_context() -> tuple[Any, str | None, str | None]:
+    """This process's GL context, the driver's name, and why there is none (tried once)."""
+    global _GL
+    if _GL is None:
+        from fxcompat.runtime import renderer_name, shared_context
+
+        try:
+            ctx = shared_context()
+            _GL = (ctx, renderer_name(ctx), None)
+        except FxError as exc:
+            _GL = (None, None, exc.diagnostics[0].message)
+    return _GL
+
+
+def check_file(task: CheckTask) -> FileCheck:
+    """Check one effect: every stage, then each pass's GLSL in the driver."""
+    warnings: list[Diagnostic] = []
+    try:
+        compiled = compile_effect(
+            task.path, defines=task.defines, include_dirs=task.include_dirs, warnings=warnings
+        )
+    except FxError as exc:
+        return _result(task, (*exc.diagnostics, *warnings))
+    except Exception as exc:  # a bug in fxcompat: this file is reported, the rest go on
+        message = f"internal error in fxcompat ({type(exc).__name__}: {exc}); please report it"
+        return _result(task, [Diagnostic(Severity.ERROR, Code.INTERNAL, message)])
+    from fxcompat.runtime import Effect
+
+    ctx, renderer, why = gl_context()
+    effect = Effect(compiled, ctx)  # made for the passes' render states; draws nothing
+    sink = DiagnosticSink()
+    techniques = []
+    for technique in effect.techniques:
+        passes = []
+        for p in technique.passes:
+            status = NOT_COMPILED if ctx is None else _link(effect, p, sink)
+            passes.append((p.name, status))
+        techniques.append((technique.name, tuple(passes)))
+    return _result(task, [*sink.items, *effect.warnings], tuple(techniques), renderer, why)
+
+
+def _link(effect: Any, effect_pass: Any, sink: DiagnosticSink) -> str:
+    """Compile and link one pass's GLSL in the driver; its errors go to `sink`."""
+    glsl = effect_pass.glsl
+    try:
+        program = effect.ctx.program(vertex_shader=glsl.vertex, fragment_shader=glsl.fragment)
+    except Exception as exc:  # moderngl reports the driver's compile and link logs so
+        for d in effect.driver_error(str(exc), effect_pass.model.span).diagnostics:
+            sink.add(d)
+        return REJECTED
+    program.release()
+    return COMPILED
+
+
+def _result(
+    task: CheckTask,
+    diagnostics: Sequence[Diagnostic],
+    techniques: tuple[tuple[str, tuple[tuple[str, str], ...]], ...] = (),
+    gl: str | None = None,
+    gl_error: str | None = None,
+) -> FileCheck:
+    unique = list(dict.fromkeys(diagnostics))
+    ordered = [d for d in unique if d.severity is Severity.ERROR]
+    ordered += [d for d in unique if d.severity is not Severity.ERROR]
+    return FileCheck(
+        file=str(task.path),
+        ok=not any(d.severity is Severity.ERROR for d in ordered),
+        techniques=techniques,
+        diagnostics=tuple(d.record() for d in ordered),
+        rendered=tuple(d.render() for d in ordered),
+        gl=gl,
+        gl_error=gl_error,
+    )
+
+
+def _crashed(task: CheckTask) -> FileCheck:
+    message = "the worker process died while checking this file (a crash in the OpenGL driver?)"
+    return _result(task, [Diagnostic(Severity.ERROR, Code.DRIVER, message)])
+
+
+def effect_paths(paths: Sequence[Path]) -> list[Path]:
+    """The effects `check` is given: each file as it is, each folder's `.fx` files."""
+    found: list[Path] = []
+    for path in paths:
+        if path.is_dir():
+            files = find_files(path, ".fx")
+            if not files:
+                raise FxError.at(Code.OPTION, f"there is no .fx file under {str(path)!r}")
+            found += [path / file for file in files]
+        else:
+            found.append(path)
+    return found
+
+
+def check_paths(
+    paths: Sequence[Path],
+    defines: Mapping[str, str] | None = None,
+    include_dirs: Sequence[Path] = (),
+    jobs: int | None = None,
+) -> list[FileCheck]:
+    """Check every effect of `paths` (files, or folders of `.fx` files), in order."""
+    tasks = [CheckTask(p, dict(defines or {}), tuple(include_dirs)) for p in effect_paths(paths)]
+    return run_tasks(check_file, tasks, jobs or default_jobs(), _crashed)
+
+
+# ---- what the command prints ------------------------------------------------------------------
+
+
+def report_json(checks: Sequence[FileCheck]) -> dict[str, Any]:
+    """The `--json` object: fxcompat's version, the GL driver (or why none), every file with
+    its techniques, passes and diagnostics, and the totals."""
+    from fxcompat import __version__
+
+    renderer = next((c.gl for c in checks if c.gl), None)
+    why = next((c.gl_error for c in checks if c.gl_error), None)
+    return {
+        "fxcompat": __version__,
+        "gl": {"available": why is None, "renderer": renderer, "error": why},
+        "files": [
+            {
+                "file": c.file,
+                "result": "ok" if c.ok else "error",
+                "techniques": [
+                    {"name": name, "passes": [{"name": p, "glsl": s} for p, s in passes]}
+                    for name, passes in c.techniques
+                ],
+                "diagnostics": list(c.diagnostics),
+            }
+            for c in checks
+        ],
+        "totals": _totals(checks),
+    }
+
+
+def _totals(checks: Sequence[FileCheck]) -> dict[str, int]:
+    return {
+        "files": len(checks),
+        "clean": sum(c.ok for c in checks),
+        "failed": sum(not c.ok for c in checks),
+        "errors": sum(c.count(Severity.ERROR) for c in checks),
+        "warnings": sum(c.count(Severity.WARNING) for c in checks),
+    }
+
+
+def report_text(check: FileCheck) -> str:
+    """One file: a line saying how it went, then each diagnostic with its caret."""
+    errors, warnings = check.count(Severity.ERROR), check.count(Severity.WARNING)
+    if check.ok:
+        passes = [s for _, ps in check.techniques for _, s in ps]
+        head = f"{check.file}: ok, {_plural(len(check.techniques), 'technique')}, "
+        head += _plural(len(passes), "pass")
+        if passes and all(s == COMPILED for s in passes):
+            head += " (GLSL compiled and linked)"
+        if warnings:
+            head += f"; {_plural(warnings, 'warning')}"
+    else:
+        head = f"{check.file}: {_plural(errors, 'error')}"
+        head += f", {_plural(warnings, 'warning')}" if warnings else ""
+    return "\n".join([head, *check.rendered]) + "\n"
+
+
+def _plural(count: int, noun: str) -> str:
+    suffix = "" if count == 1 else ("es" if noun.endswith("s") else "s")
+    return f"{count} {noun}{suffix}"
+
+
+def run_check(
+    paths: Sequence[Path],
+    defines: Mapping[str, str],
+    include_dirs: Sequence[Path],
+    jobs: int | None,
+    as_json: bool,
+) -> int:
+    """The `check` command: the report on stdout, the GL note on stderr; 0 if clean, else 1."""
+    checks = check_paths(paths, defines, include_dirs, jobs)
+    why = next((c.gl_error for c in checks if c.gl_error), None)
+    if why is not None:
+        print(
+            f"note: no OpenGL context ({why}); the GLSL was not compiled by a driver, "
+            "everything else was checked",
+            file=sys.stderr,
+        )
+    if as_json:
+        print(json.dumps(report_json(checks), indent=2))
+    else:
+        for check in checks:
+            print(report_text(check), end="")
+        count = _totals(checks)
+        print(
+            f"checked {_plural(count['files'], 'file')}: {count['clean']} clean, "
+            f"{count['failed']} with errors; {_plural(count['errors'], 'error')} and "
+            f"{_plural(count['warnings'], 'warning')} in all"
+        )
+    return 0 if all(c.ok for c in checks) else 1

@@ -1,0 +1,87 @@
+"""What fxcompat writes for an effect or a scene: a translation's files (`translation_files`)
+and a rendered image (`write_image`), shared by the single-file commands and `fxcompat.batch`.
+
+Every file is written whole or not at all (`fxcompat.files`).
+"""
+
+from __future__ import annotations
+
+import io
+import json
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+from fxcompat.compiler import CompiledEffect
+from fxcompat.files import write_bytes_atomically
+from fxcompat.glsl import PassGLSL
+
+
+def translation_files(compiled: CompiledEffect) -> dict[str, str]:
+    """File name -> text: `<technique>.<pass>.vert/.frag`, `adaptations.txt`, `interface.json`."""
+    files: dict[str, str] = {}
+    for p in compiled.translation.passes:
+        stem = f"{p.technique}.{p.name}"
+        files[f"{stem}.vert"] = p.vertex
+        files[f"{stem}.frag"] = p.fragment
+    adaptations = compiled.translation.adaptations
+    files["adaptations.txt"] = "".join(f"- {line}\n" for line in adaptations)
+    interfaces = {f"{p.technique}.{p.name}": interface_json(p) for p in compiled.translation.passes}
+    files["interface.json"] = json.dumps(interfaces, indent=2) + "\n"
+    return files
+
+
+def interface_json(p: PassGLSL) -> dict[str, Any]:
+    """A pass's interface as plain JSON data."""
+    i = p.interface
+    return {
+        "attributes": [vars_of(a) for a in i.attributes],
+        "varyings": [{**vars_of(v), "type": str(v.type)} for v in i.varyings],
+        "outputs": [vars_of(o) for o in i.outputs],
+        "uniforms": [
+            {"name": u.name, "glsl_name": u.glsl_name, "type": str(u.type)} for u in i.uniforms
+        ],
+        "samplers": [vars_of(s) for s in i.samplers],
+        "renames": i.renames,
+    }
+
+
+def vars_of(record: Any) -> dict[str, Any]:
+    return {name: getattr(record, name) for name in record.__slots__}
+
+
+def output_format(chosen: str | None, path: Path) -> str:
+    """The format asked for, else npy for a `.npy` output and png for anything else."""
+    if chosen is not None:
+        return chosen
+    return "npy" if path.suffix.lower() == ".npy" else "png"
+
+
+def image_bytes(image: npt.NDArray[Any], fmt: str) -> bytes:
+    """An (h, w, 4) image encoded: uint8 as PNG, or any dtype as a .npy array."""
+    buffer = io.BytesIO()
+    if fmt == "npy":
+        np.save(buffer, image, allow_pickle=False)
+    else:
+        from PIL import Image
+
+        Image.fromarray(image, "RGBA").save(buffer, format="PNG")
+    return buffer.getvalue()
+
+
+def write_image(path: Path, image: npt.NDArray[Any], fmt: str) -> None:
+    """Write an (h, w, 4) image atomically: uint8 as PNG, or any dtype as a .npy array."""
+    _write(path, image_bytes(image, fmt))
+
+
+def write_png(path: Path, image: npt.NDArray[np.uint8]) -> None:
+    """Write an (h, w, 4) uint8 image as PNG, atomically."""
+    _write(path, image_bytes(image, "png"))
+
+
+def _write(path: Path, data: bytes) -> None:
+    if path.parent and not path.parent.exists():
+        path.parent.mkdir(parents=True, exist_ok=True)
+    write_bytes_atomically(path, data)
