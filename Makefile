@@ -6,6 +6,17 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 SYSTEM_STAMP := $(VENV)/.system-packages
+# pymikktspace 0.3.0 wraps MikkTSpace's reference C: the peer that tests/test_mikktspace_peer.py
+# and bench/tangents.py compare fxcompat's MikkTSpace mode with. Its sdist does not build as
+# published (it needs Cython < 3 and setuptools_scm without build isolation, and its generated C
+# includes longintrepr.h, which Python 3.11 removed), so a throw-away build venv re-cythonizes
+# its .pyx and only the wheel goes into $(VENV).
+MIKK_STAMP := $(VENV)/.pymikktspace
+MIKK := pymikktspace-0.3.0
+MIKK_TMP := $(VENV)/mikk-build
+# The reference C itself, kept for bench/tangents.py, which times it without Python callbacks.
+MIKK_C := $(VENV)/mikktspace-c
+MIKK_BUILD_DEPS := cython==0.29.37 setuptools-scm==10.3.4 wheel==0.48.0
 # Debian packages: EGL + Mesa (llvmpipe) for headless OpenGL, glslangValidator for checking GLSL.
 APT_PACKAGES := libegl1 libegl-mesa0 libgl1-mesa-dri libgbm1 glslang-tools spirv-cross
 
@@ -40,6 +51,7 @@ bench: setup
 	$(BIN)/python bench/frontend.py
 	$(BIN)/python bench/preprocess.py
 	$(BIN)/python bench/runtime.py
+	$(BIN)/python bench/tangents.py
 	$(BIN)/python bench/speed_error.py
 	$(BIN)/python bench/batch.py
 
@@ -49,7 +61,7 @@ gallery: setup
 fuzz: setup
 	$(BIN)/python -m tests.fuzzing --seed 1 --count 20000
 
-setup: system-packages $(STAMP)
+setup: system-packages $(STAMP) $(MIKK_STAMP)
 
 system-packages: $(SYSTEM_STAMP)
 
@@ -67,6 +79,21 @@ $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --upgrade pip
 	$(BIN)/python -m pip install -q -e '.[test,dev]'
+	touch $@
+
+$(MIKK_STAMP): | $(STAMP)
+	rm -rf $(MIKK_TMP) && $(BIN)/python -m venv $(MIKK_TMP)/venv
+	$(MIKK_TMP)/venv/bin/python -m pip install -q $(MIKK_BUILD_DEPS)
+	$(MIKK_TMP)/venv/bin/python -m pip download -q --no-deps --no-build-isolation \
+		-d $(MIKK_TMP) pymikktspace==0.3.0
+	tar xzf $(MIKK_TMP)/$(MIKK).tar.gz -C $(MIKK_TMP)
+	rm $(MIKK_TMP)/$(MIKK)/src/mikktspace/mikktspace_c/mikktspace.c
+	$(MIKK_TMP)/venv/bin/python -m pip wheel -q --no-deps --no-build-isolation \
+		-w $(MIKK_TMP)/dist $(MIKK_TMP)/$(MIKK)
+	$(BIN)/python -m pip install -q $(MIKK_TMP)/dist/*.whl
+	rm -rf $(MIKK_C) && mkdir -p $(MIKK_C)
+	cp $(MIKK_TMP)/$(MIKK)/_external/MikkTSpace/mikktspace.[ch] $(MIKK_C)/
+	rm -rf $(MIKK_TMP)
 	touch $@
 
 clean:

@@ -1,4 +1,4 @@
-"""Per-vertex surface frames: generated normals and XNA-compatible tangent frames.
+"""Per-vertex surface frames: generated normals and tangent frames (XNA and MikkTSpace modes).
 
 This module owns the geometry of the vertex frame. `generate_normals` is the CalculateNormals
 step of the XNA/MonoGame content pipeline and `tangent_frames` is its CalculateTangentFrames step
@@ -7,7 +7,9 @@ summed at the triangle's three vertices without weights, Gram-Schmidt against th
 handedness taken from the raw sums, binormal = w * (N x T), one frame per input vertex (nothing is
 split or welded). Where the original produces NaN or an arbitrary direction (a zero or parallel
 sum, a zero normal, an unreferenced vertex) this module gives a defined fallback frame and says
-which vertices got it.
+which vertices got it. `tangent_frames(..., mode="mikktspace")` runs MikkTSpace's algorithm
+instead (`mikktspace.py`), which splits vertices, so every `TangentFrames` also says which input
+vertex each output vertex came from and gives the faces over the output vertices.
 
 Conventions (XNA, see also `mesh.py`): triangles are clockwise-front, so a face's outward normal
 is (p2 - p0) x (p1 - p0); UVs are D3D UVs with (0, 0) at the top-left of the image, so the tangent
@@ -41,37 +43,53 @@ FALLBACK_NORMAL = (0.0, 0.0, 1.0)
 # How many offending vertex indices an error message lists before "... and N more".
 _MAX_LISTED = 10
 
+# Modes that give exactly one frame per input vertex (what `build_vertex_channels` can use as a
+# vertex channel without re-indexing the mesh).
 TANGENT_MODES = ("xna",)
+# Modes that may split vertices: their `TangentFrames` has more rows than the input and new faces.
+SPLITTING_TANGENT_MODES = ("mikktspace",)
 
 
 @dataclass(frozen=True, slots=True, eq=False)
 class TangentFrames:
-    # One frame per input vertex, all float32 except the masks:
-    # tangents (n, 3) unit, along +u; binormals (n, 3) unit, = handedness * (normals x tangents);
-    # handedness (n,) in {-1, +1}; normals (n, 3) the unit normals the frames were built against
+    # One frame per output vertex (k of them; k = n, the input vertex count, in XNA mode, and
+    # k >= n in MikkTSpace mode, where split vertices are appended after the n input ones),
+    # float32 except the masks and indices:
+    # tangents (k, 3) unit, along +u; binormals (k, 3) unit, = handedness * (normals x tangents);
+    # handedness (k,) in {-1, +1}; normals (k, 3) the unit normals the frames were built against
     # (the input normals, renormalized, with zero or non-finite ones replaced by face normals);
-    # fallback (n,) bool, True where the frame is the fallback N x X (or N x Y) with w = +1
-    # because the tangent sum was empty, cancelled or parallel to the normal;
-    # cancelled (n,) bool, True where contributions of opposite UV handedness meet at one vertex
-    # (a mirror seam shared by both halves) or non-zero contributions summed to nothing: XNA
-    # keeps such vertices, and the caller should split them for correct normal mapping.
+    # fallback (k,) bool, True where the frame is not the mode's regular one: in XNA mode the
+    # fallback N x X (or N x Y) with w = +1 because the tangent sum was empty, cancelled or
+    # parallel to the normal; in MikkTSpace mode any of the fallbacks `report` counts;
+    # cancelled (k,) bool, True where non-zero contributions summed to nothing, or (XNA mode)
+    # where contributions of opposite UV handedness meet at one vertex (a mirror seam shared by
+    # both halves): XNA keeps such vertices, and the caller should split them;
+    # source (k,) int64, the input vertex each output vertex copies (its position, UV, colour):
+    # arange(n) in XNA mode; in MikkTSpace mode source[:n] == arange(n) and source[n:] are the
+    # vertices that were split; faces (m, 3) int64, the input faces re-indexed to the output
+    # vertices (corner j of face f became output vertex faces[f, j]; the input faces in XNA
+    # mode); report: count per fallback or input problem, keys listed in `tangent_frames`.
     tangents: F32
     binormals: F32
     handedness: F32
     normals: F32
     fallback: Bool
     cancelled: Bool
+    source: Index
+    faces: Index
+    report: dict[str, int]
 
 
 @dataclass(frozen=True, slots=True, eq=False)
 class _Sums:
     # Per-vertex accumulations over the triangles that touch a vertex (float64 unless noted):
     # tangent/binormal (n, 3) sums of dP/du and dP/dv; magnitude (n,) sum of |dP/du|; mixed (n,)
-    # bool, True where contributions of both handednesses meet.
+    # bool, True where contributions of both handednesses meet; skipped, a triangle count.
     tangent: F64
     binormal: F64
     magnitude: F64
     mixed: Bool
+    skipped: int  # triangles skipped for a zero UV determinant or non-finite gradients
 
 
 def generate_normals(positions: ArrayLike, faces: ArrayLike) -> F32:
@@ -109,36 +127,59 @@ def tangent_frames(
     faces: ArrayLike,
     mode: str = "xna",
 ) -> TangentFrames:
-    """Tangent frames, one per vertex, as XNA's "Generate Tangent Frames" computes them.
+    """Tangent frames as XNA's "Generate Tangent Frames" (default) or MikkTSpace computes them.
 
-    For each triangle with UV determinant det = s1*t2 - s2*t1 != 0 (XNA skips only det exactly 0),
-    dP/du = (t2*Q1 - t1*Q2) / det and dP/dv = (s1*Q2 - s2*Q1) / det are added, unnormalized, to
-    all three vertices. Per vertex: T = normalize(sum_T - N (N . sum_T)); w = sign((N x sum_T) .
-    sum_B), 0 counting as +1; B = w * (N x T). The fallback frame T = normalize(N x X), or N x Y
-    when N is along X, with B = N x T and w = +1, replaces the frame where sum_T is empty or
-    cancelled (|sum_T| <= tol.tangent_sum_rel * sum |dP/du|, a relative test so that mesh scale
-    does not matter) and where sum_T is parallel to N after Gram-Schmidt (where XNA gives NaN).
+    **XNA mode** (one frame per input vertex). For each triangle with UV determinant
+    det = s1*t2 - s2*t1 != 0 (XNA skips only det exactly 0), dP/du = (t2*Q1 - t1*Q2) / det and
+    dP/dv = (s1*Q2 - s2*Q1) / det are added, unnormalized, to all three vertices. Per vertex:
+    T = normalize(sum_T - N (N . sum_T)); w = sign((N x sum_T) . sum_B), 0 counting as +1;
+    B = w * (N x T). The fallback frame T = normalize(N x X), or N x Y when N is along X, with
+    B = N x T and w = +1, replaces the frame where sum_T is empty or cancelled
+    (|sum_T| <= tol.tangent_sum_rel * sum |dP/du|, a relative test so that mesh scale does not
+    matter) and where sum_T is parallel to N after Gram-Schmidt (where XNA gives NaN).
+
+    **MikkTSpace mode** (`mikktspace.mikktspace_frames`): mmikk/MikkTSpace's algorithm. Corners
+    with equal position, normal and UV are welded; each triangle contributes its unit dP/du
+    projected onto the vertex's normal plane, weighted by the corner angle, to the group of
+    same-handedness triangles connected around the vertex; every corner gets its group's
+    frame, and a vertex whose corners fall in different groups (a shared mirror seam, a
+    bow-tie) is split: the frames come back per output vertex, with `source` and `faces`
+    saying which input vertex and which corners each output vertex stands for. w is the
+    triangle's UV handedness (+1 where dP/du x dP/dv points to the front), the same for the
+    three corners of a triangle. Where MikkTSpace leaves a zero tangent or its default frame,
+    this mode gives a fallback and counts it (see `mikktspace_frames`).
 
     Input normals are renormalized; a zero or non-finite normal is replaced by the vertex's
     area-weighted face normal (see `generate_normals`).
+
+    `report` counts, in both modes: "normals_replaced" (input vertices with a zero or
+    non-finite normal), "unreferenced" (input vertices no face uses), "zero_uv_area_triangles"
+    (triangles that contribute nothing because their UV determinant or a gradient is zero),
+    "fallback_axis" (output vertices with the N x X or N x Y frame) and "cancelled" (output
+    vertices flagged in `cancelled`). MikkTSpace mode adds "degenerate_triangles" (two corners
+    at one position), "split_vertices" (k - n), "fallback_unweighted" (all corner angles zero:
+    equal weights used) and "fallback_binormal" (dP/du along the normal: T from dP/dv).
 
     Args:
         positions: (n, 3) float vertex positions, finite.
         normals: (n, 3) float vertex normals (need not be unit).
         uvs: (n, 2) float D3D texture coordinates (TEXCOORD0), finite.
         faces: (m, 3) integer vertex indices, clockwise-front (the result does not depend on the
-            winding or on the order of faces and corners).
-        mode: "xna" (MonoGame/XNA CalculateTangentFrames). Other modes are not implemented yet.
+            order of faces and corners, nor in XNA mode on the winding; in MikkTSpace mode
+            reversing the winding negates w, as in MikkTSpace).
+        mode: "xna" (MonoGame/XNA CalculateTangentFrames) or "mikktspace".
 
     Returns:
-        The `TangentFrames` of the n vertices.
+        The `TangentFrames` of the output vertices (the n input vertices in XNA mode).
 
     Raises:
         ValueError: for an unknown mode, wrong shapes, out-of-range indices, or NaN/Inf in
             positions or UVs (the message lists the vertex indices).
     """
-    if mode not in TANGENT_MODES:
-        raise ValueError(f"tangent mode {mode!r} is not implemented yet; available: 'xna'")
+    modes = TANGENT_MODES + SPLITTING_TANGENT_MODES
+    if mode not in modes:
+        available = ", ".join(repr(m) for m in modes)
+        raise ValueError(f"tangent mode {mode!r} does not exist; available: {available}")
     pos = _as_points(positions, "positions", 3)
     n = len(pos)
     nrm_in = _as_points(normals, "normals", 3, n)
@@ -146,8 +187,19 @@ def tangent_frames(
     tri = _as_faces(faces, n)
     _check_finite(pos, "positions")
     _check_finite(uv, "uvs")
-    nrm = _usable_normals(nrm_in, pos, tri)
-    return _frames_from_sums(nrm, _xna_sums(pos, uv, tri, nrm))
+    nrm, replaced = _usable_normals(nrm_in, pos, tri)
+    referenced = np.zeros(n, dtype=np.bool_)
+    referenced[tri.ravel()] = True
+    report = {
+        "normals_replaced": int(replaced.sum()),
+        "unreferenced": int(n - np.count_nonzero(referenced)),
+    }
+    if mode == "mikktspace":
+        # Imported here: mikktspace.py builds on this module's helpers.
+        from fxcompat.content.mikktspace import mikktspace_frames
+
+        return mikktspace_frames(pos, nrm, uv, tri, report)
+    return _frames_from_sums(nrm, tri, _xna_sums(pos, uv, tri, nrm), report)
 
 
 # --- input checks -----------------------------------------------------------------------------
@@ -173,6 +225,8 @@ def _as_faces(faces: ArrayLike, vertex_count: int) -> Index:
     if not np.issubdtype(array.dtype, np.integer):
         raise ValueError(f"faces must hold integer indices, got dtype {array.dtype}")
     tri = array.astype(np.int64)
+    if tri.min() >= 0 and tri.max() < vertex_count:  # the fast check, then the one that names
+        return tri
     bad = np.flatnonzero(((tri < 0) | (tri >= vertex_count)).any(axis=1))
     if bad.size:
         raise ValueError(
@@ -183,6 +237,8 @@ def _as_faces(faces: ArrayLike, vertex_count: int) -> Index:
 
 def _check_finite(values: F64, name: str) -> None:
     """Raise ValueError naming the vertices whose row of `values` holds NaN or Inf."""
+    if np.isfinite(values).all():
+        return
     bad = np.flatnonzero(~np.isfinite(values).all(axis=1))
     if bad.size:
         raise ValueError(f"{name} contain NaN or Inf at vertices {format_indices(bad)}")
@@ -201,19 +257,41 @@ def format_indices(indices: NDArray[np.integer[Any]]) -> str:
 def _unit(vectors: F64) -> tuple[F64, F64]:
     """Row-wise unit vectors and lengths of finite (k, 3) float64 `vectors`.
 
-    Each row is divided by its largest absolute component before squaring, so lengths from
-    1e-300 to 1e300 neither underflow nor overflow. Zero rows give a zero vector and length 0.
+    Lengths from 1e-300 to 1e300 neither underflow nor overflow: rows whose squared length is
+    outside [1e-280, 1e280] are divided by their largest absolute component before squaring.
+    Zero rows give a zero vector and length 0.
     """
     # Column arithmetic: reductions along a length-3 axis are several times slower in numpy.
     x, y, z = vectors[:, 0], vectors[:, 1], vectors[:, 2]
+    length = _lengths(vectors)
+    inverse = np.divide(1.0, length, out=np.zeros_like(length), where=length > 0)
+    unit = np.stack([x * inverse, y * inverse, z * inverse], axis=1)
+    return unit, length
+
+
+def _lengths(vectors: F64) -> F64:
+    """Row lengths of finite (k, 3) float64 `vectors`, without underflow or overflow: rows whose
+    squared length is outside [1e-280, 1e280] are scaled by their largest component first."""
+    x, y, z = vectors[:, 0], vectors[:, 1], vectors[:, 2]
+    square = x * x + y * y + z * z
+    safe = (square > _SQUARE_MIN) & (square < _SQUARE_MAX)
+    length: F64 = np.sqrt(square)
+    if not safe.all():
+        length[~safe] = _scaled_length(x[~safe], y[~safe], z[~safe])
+    return length
+
+
+# Squared lengths in this range were computed without underflow or overflow of their terms.
+_SQUARE_MIN, _SQUARE_MAX = 1e-280, 1e280
+
+
+def _scaled_length(x: F64, y: F64, z: F64) -> F64:
+    """Lengths of the vectors (x, y, z), each scaled by its largest component before squaring."""
     scale = np.maximum(np.maximum(np.abs(x), np.abs(y)), np.abs(z))
     safe_scale = np.where(scale > 0, scale, 1.0)
     x, y, z = x / safe_scale, y / safe_scale, z / safe_scale
-    norm = np.sqrt(x * x + y * y + z * z)
-    safe_norm = np.where(norm > 0, norm, 1.0)  # a zero row stays zero: 0 / 1
-    unit = np.stack([x / safe_norm, y / safe_norm, z / safe_norm], axis=1)
-    length: F64 = norm * scale
-    return unit, length
+    length: F64 = np.sqrt(x * x + y * y + z * z) * scale
+    return length
 
 
 def _cross(a: F64, b: F64) -> F64:
@@ -234,13 +312,23 @@ def _scatter(count: int, tri: Index, per_face: F64) -> F64:
 
     np.bincount adds every repeated index (a vertex appears in many faces), unlike fancy-index
     `+=`, and is several times faster than np.add.at; its summation order is fixed, so results
-    are deterministic.
+    are deterministic. One bincount per corner column needs no repeated copy of the values.
     """
-    corners = tri.ravel()
-    values = np.repeat(per_face, 3, axis=0)
-    if values.ndim == 1:
-        return _per_vertex(corners, values, count)
-    return np.stack([_per_vertex(corners, values[:, k], count) for k in range(3)], axis=1)
+    corners = [np.ascontiguousarray(tri[:, k]) for k in range(3)]
+
+    def summed(values: F64) -> F64:
+        total: F64 = sum((_per_vertex(c, values, count) for c in corners), np.zeros(count))
+        return total
+
+    if per_face.ndim == 1:
+        return summed(per_face)
+    return np.stack([summed(np.ascontiguousarray(column)) for column in per_face.T], axis=1)
+
+
+def _corner_columns(values: F64, tri: Index) -> list[F64]:
+    """values[tri, k] as an (m, 3) array for each column k of `values`: np.take of a contiguous
+    column gathers several times faster than indexing rows."""
+    return [np.take(np.ascontiguousarray(values[:, k]), tri) for k in range(values.shape[1])]
 
 
 def _per_vertex(corners: Index, weights: NDArray[Any], count: int) -> F64:
@@ -266,58 +354,69 @@ def _area_weighted_normals(pos: F64, tri: Index) -> tuple[F64, Bool]:
     return normals, usable
 
 
-def _usable_normals(normals: F64, pos: F64, tri: Index) -> F64:
-    """Unit normals: `normals` renormalized, zero or NaN/Inf rows replaced by face normals."""
-    finite = np.asarray(np.isfinite(normals).all(axis=1), dtype=np.bool_)
-    unit, length = _unit(np.where(finite[:, None], normals, 0.0))
-    bad = ~finite | (length < tol.normal_min_length)
+def _usable_normals(normals: F64, pos: F64, tri: Index) -> tuple[F64, Bool]:
+    """Unit normals: `normals` renormalized, zero or NaN/Inf rows replaced by face normals;
+    and the (n,) mask of the rows that were replaced."""
+    if np.isfinite(normals).all():
+        finite = np.ones(len(normals), dtype=np.bool_)
+        unit, length = _unit(normals)
+    else:
+        finite = np.asarray(np.isfinite(normals).all(axis=1), dtype=np.bool_)
+        unit, length = _unit(np.where(finite[:, None], normals, 0.0))
+    bad: Bool = ~finite | (length < tol.normal_min_length)
     if not bad.any():
-        return unit
+        return unit, bad
     # Only computed when some normal is broken: most meshes never pay for it.
     face_normals, _ = _area_weighted_normals(pos, tri)
     replaced: F64 = np.where(bad[:, None], face_normals, unit)
-    return replaced
+    return replaced, bad
 
 
 # --- XNA tangent frames ------------------------------------------------------------------------
 
 
-def _triangle_gradients(pos: F64, uv: F64, tri: Index) -> tuple[F64, F64, Bool]:
-    """Per-triangle dP/du, dP/dv (m, 3) float64 and the (m,) mask of triangles that count.
+def _triangle_gradients(pos: F64, uv: F64, tri: Index) -> tuple[F64, F64, Bool, F64]:
+    """Per-triangle dP/du, dP/dv (m, 3) float64, the (m,) mask of triangles that count, and
+    (m, 3) vectors along dP/du x dP/dv.
 
     A triangle counts when its UV determinant is not exactly zero (XNA's test against
     float.Epsilon = 1.4e-45 skips only exact zeros; float64 differences of float32 inputs are
     exact, so `det != 0` is the same test) and its gradients are finite (a determinant so small
-    that 1/det overflows would otherwise spread Inf to the whole vertex).
+    that 1/det overflows would otherwise spread Inf to the whole vertex). dP/du x dP/dv equals
+    (Q1 x Q2) / det, so sign(det) * (Q1 x Q2) gives its direction without dividing.
     """
-    q1 = pos[tri[:, 1]] - pos[tri[:, 0]]
-    q2 = pos[tri[:, 2]] - pos[tri[:, 0]]
-    d1 = uv[tri[:, 1]] - uv[tri[:, 0]]
-    d2 = uv[tri[:, 2]] - uv[tri[:, 0]]
-    s1, t1, s2, t2 = d1[:, :1], d1[:, 1:], d2[:, :1], d2[:, 1:]
+    p = _corner_columns(pos, tri)
+    u, v = _corner_columns(uv, tri)
+    q1 = np.stack([c[:, 1] - c[:, 0] for c in p], axis=1)
+    q2 = np.stack([c[:, 2] - c[:, 0] for c in p], axis=1)
+    s1, s2 = (u[:, 1] - u[:, 0])[:, None], (u[:, 2] - u[:, 0])[:, None]
+    t1, t2 = (v[:, 1] - v[:, 0])[:, None], (v[:, 2] - v[:, 0])[:, None]
     det = s1 * t2 - s2 * t1
     with np.errstate(over="ignore", invalid="ignore"):
         inverse = np.divide(1.0, det, out=np.zeros_like(det), where=det != 0)
         du = (t2 * q1 - t1 * q2) * inverse
         dv = (s1 * q2 - s2 * q1) * inverse
-    used = (det[:, 0] != 0) & np.isfinite(du).all(axis=1) & np.isfinite(dv).all(axis=1)
-    du = np.where(used[:, None], du, 0.0)
-    dv = np.where(used[:, None], dv, 0.0)
-    return du, dv, used
+    used = det[:, 0] != 0
+    if not (np.isfinite(du).all() and np.isfinite(dv).all()):
+        used &= np.isfinite(du).all(axis=1) & np.isfinite(dv).all(axis=1)
+    if not used.all():
+        du = np.where(used[:, None], du, 0.0)
+        dv = np.where(used[:, None], dv, 0.0)
+    orientation = _cross(q1, q2) * (np.sign(det) * used[:, None])
+    return du, dv, used, orientation
 
 
-def _mixed_handedness(nrm: F64, tri: Index, du: F64, dv: F64, used: Bool) -> Bool:
+def _mixed_handedness(nrm: F64, tri: Index, orientation: F64) -> Bool:
     """(n,) mask of vertices where triangles of both UV handednesses meet.
 
     A corner's handedness is sign((N x dP/du) . dP/dv) = sign(N . (dP/du x dP/dv)) with the
     vertex's own normal, which does not depend on the triangle's winding (reversing it negates
-    det and both numerators).
+    det and both numerators). `orientation` (m, 3) is along dP/du x dP/dv, zero for triangles
+    that do not count.
     """
-    unit_du, _ = _unit(du)
-    unit_dv, _ = _unit(dv)
-    orientation = _cross(unit_du, unit_dv)  # one per triangle, dotted with each corner's normal
-    side = np.einsum("ij,ij->i", nrm[tri.ravel()], np.repeat(orientation, 3, axis=0))
-    side = np.where(np.repeat(used, 3), side, 0.0)
+    n = _corner_columns(nrm, tri)
+    side = (n[0] * orientation[:, 0:1] + n[1] * orientation[:, 1:2]
+            + n[2] * orientation[:, 2:3]).ravel()  # fmt: skip
     positive = _per_vertex(tri.ravel(), side > 0, len(nrm))
     negative = _per_vertex(tri.ravel(), side < 0, len(nrm))
     mixed: Bool = (positive > 0) & (negative > 0)
@@ -326,14 +425,14 @@ def _mixed_handedness(nrm: F64, tri: Index, du: F64, dv: F64, used: Bool) -> Boo
 
 def _xna_sums(pos: F64, uv: F64, tri: Index, nrm: F64) -> _Sums:
     """Lengyel's unweighted per-vertex sums of dP/du and dP/dv, as XNA accumulates them."""
-    du, dv, used = _triangle_gradients(pos, uv, tri)
-    _, du_length = _unit(du)
+    du, dv, used, orientation = _triangle_gradients(pos, uv, tri)
     n = len(pos)
     return _Sums(
         tangent=_scatter(n, tri, du),
         binormal=_scatter(n, tri, dv),
-        magnitude=_scatter(n, tri, du_length),
-        mixed=_mixed_handedness(nrm, tri, du, dv, used),
+        magnitude=_scatter(n, tri, _lengths(du)),
+        mixed=_mixed_handedness(nrm, tri, orientation),
+        skipped=int(len(tri) - np.count_nonzero(used)),
     )
 
 
@@ -346,7 +445,7 @@ def _fallback_tangents(nrm: F64) -> F64:
     return chosen
 
 
-def _frames_from_sums(nrm: F64, sums: _Sums) -> TangentFrames:
+def _frames_from_sums(nrm: F64, tri: Index, sums: _Sums, report: dict[str, int]) -> TangentFrames:
     """Gram-Schmidt, handedness and fallback for every vertex, from the per-vertex sums."""
     sum_t, length_t = _unit(sums.tangent)
     sum_b, _ = _unit(sums.binormal)
@@ -355,12 +454,19 @@ def _frames_from_sums(nrm: F64, sums: _Sums) -> TangentFrames:
     projected, length_p = _unit(sum_t - nrm * _dot(nrm, sum_t)[:, None])
     # sum_t is unit here, so length_p is the sine of the angle between the sum and N.
     fallback = degenerate | ~(length_p > tol.tangent_parallel_rel)
-    tangents = np.where(fallback[:, None], _fallback_tangents(nrm), projected)
+    tangents = projected
+    tangents[fallback] = _fallback_tangents(nrm[fallback])
     # The handedness uses the raw sums, as XNA does (scaling them to unit keeps the sign).
     side = _dot(_cross(nrm, sum_t), sum_b)
     handedness = np.where(fallback | (side >= 0), 1.0, -1.0)
     binormals = handedness[:, None] * _cross(nrm, tangents)
     cancelled = sums.mixed | (degenerate & (sums.magnitude > 0))
+    report = {
+        **report,
+        "zero_uv_area_triangles": sums.skipped,
+        "fallback_axis": int(fallback.sum()),
+        "cancelled": int(cancelled.sum()),
+    }
     return TangentFrames(
         tangents=tangents.astype(np.float32),
         binormals=binormals.astype(np.float32),
@@ -368,4 +474,7 @@ def _frames_from_sums(nrm: F64, sums: _Sums) -> TangentFrames:
         normals=nrm.astype(np.float32),
         fallback=fallback,
         cancelled=cancelled,
+        source=np.arange(len(nrm), dtype=np.int64),
+        faces=tri,
+        report=report,
     )

@@ -38,6 +38,13 @@ class ContentTolerances:
     # below this, then N x Y. Normalizing a shorter cross product would amplify N's rounding.
     fallback_axis_min: float = 1e-6
 
+    # MikkTSpace's sub-groups: two members of a group are "exactly opposite" when the cosine of
+    # their projected directions is at most -1 + opposite_cos. The reference tests cos > -1 in
+    # float32, where every cosine within 2**-25 (3e-8) of -1 rounds to -1 (directions within
+    # 2.4e-4 rad of opposite); the same bound keeps its splits, and only at such singular
+    # points (a welded pole with an even number of segments) does it split at all.
+    opposite_cos: float = 3e-8
+
     # Length check used by tests and assertions on returned unit vectors (float32 outputs are
     # unit to about 1e-7, so 1e-6 leaves a margin of ten).
     unit_length: float = 1e-6
