@@ -578,3 +578,31 @@ def test_d3d9_both_src_alpha_sets_both_factors(ctx: Any, target: Any) -> None:
     draw(state_effect(ctx, "AlphaBlendEnable = true; SrcBlend = BothSrcAlpha;"), FULL, SRC)
     expected = to8(d3d_blend("SrcAlpha", "InvSrcAlpha", "Add", SRC, DST))
     np.testing.assert_allclose(t.read()[0, 0], expected, atol=BLEND_TOLERANCE)
+
+
+FLAT_FX = """\
+struct VSOut { float4 Position : POSITION0; nointerpolation float4 Color : COLOR0; };
+VSOut VS(float4 position : POSITION0, float4 color : COLOR0)
+{
+    VSOut o;
+    o.Position = float4(position.xy, 0.5, 1);
+    o.Color = color;
+    return o;
+}
+float4 PS(VSOut input) : COLOR0 { return input.Color; }
+technique Flat { pass P0 { CullMode = None; VertexShader = compile vs_3_0 VS();
+    PixelShader = compile ps_3_0 PS(); } }
+"""
+
+
+def test_nointerpolation_takes_the_first_vertex_as_d3d(ctx: Any, target: Any) -> None:
+    t = target()
+    effect = Effect(compile_effect(SourceFile("flat.fx", FLAT_FX)), ctx)
+    triangle = MeshData(
+        [(-1, -1, 0), (-1, 3, 0), (3, -1, 0)], [(0, 1, 2)], colors=[RED, GREEN, BLUE]
+    )
+    for effect_pass in effect.current_technique.passes:
+        effect_pass.apply()
+        effect_pass.draw(triangle)
+        restore_default_states(ctx)
+    assert np.array_equal(t.read(), region(EVERYWHERE, RED, (0, 0, 0, 0)))

@@ -36,6 +36,7 @@ _FUNCTIONS: dict[str, tuple[Any, ...]] = {
     "glColorMaski": (_U, _UB, _UB, _UB, _UB),
     "glDepthMask": (_UB,),
     "glPolygonMode": (_U, _U),
+    "glProvokingVertex": (_U,),
     "glGenRenderbuffers": (_I, _P),
     "glDeleteRenderbuffers": (_I, _P),
     "glBindRenderbuffer": (_U, _U),

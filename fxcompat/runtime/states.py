@@ -404,6 +404,9 @@ def _colour_factors(values: dict[str, Any], sink: DiagnosticSink, p: Pass) -> tu
 
 GL_STENCIL_TEST, GL_SCISSOR_TEST, GL_FRONT, GL_BACK = 0x0B90, 0x0C11, 0x0404, 0x0405
 GL_FRONT_AND_BACK, GL_POINT, GL_LINE, GL_FILL = 0x0408, 0x1B00, 0x1B01, 0x1B02
+# D3D takes flat (nointerpolation, integer) varyings from a triangle's first vertex; GL's
+# default is the last.
+GL_FIRST_VERTEX_CONVENTION = 0x8E4D
 _POLYGON_MODES = {"point": GL_POINT, "wireframe": GL_LINE, "solid": GL_FILL}
 
 
@@ -447,6 +450,7 @@ def apply_pass_states(
     for index, mask in enumerate(states.color_masks):
         runtime_gl.glColorMaski(index, *mask)
     runtime_gl.glPolygonMode(GL_FRONT_AND_BACK, _POLYGON_MODES.get(states.fill, GL_FILL))
+    runtime_gl.glProvokingVertex(GL_FIRST_VERTEX_CONVENTION)
     ctx.polygon_offset = states.depth_bias
     if states.scissor:
         # Image row 0 is GL window row 0 (the y flip), so D3D's top-left rectangle is GL's.
