@@ -35,8 +35,8 @@ pytest: setup
 	FXCOMPAT_REQUIRE_GL=1 $(BIN)/python -m pytest -q
 
 check: setup
-	$(BIN)/ruff check fxcompat tests bench models textures
-	$(BIN)/ruff format --check fxcompat tests bench models textures
+	$(BIN)/ruff check fxcompat tests bench models textures scenes docs/make_features.py
+	$(BIN)/ruff format --check fxcompat tests bench models textures scenes docs/make_features.py
 	$(BIN)/mypy
 
 update-golden: setup
