@@ -293,3 +293,19 @@ def test_embm_reflection_moves_with_the_bump_map(ctx: Any) -> None:
 
     assert np.abs(at(0.0) - at(3.0)).max() > 8  # the ripples move the reflection
     assert np.array_equal(at(0.0, "flat_normal.png"), at(3.0, "flat_normal.png"))
+
+
+@pytest.mark.parametrize("mesh_name", list(MESHES))
+def test_the_sign_holds_with_mikktspace_frames(ctx: Any, tmp_path: Path, mesh_name: str) -> None:
+    # The same chain with the frames the content processor builds in MikkTSpace mode (kept
+    # in the mesh, vertices split where handedness differs).
+    from fxcompat.content import ModelProcessorOptions, process_model
+
+    options = ModelProcessorOptions(generate_tangent_frames=True, tangent_frame_mode="mikktspace")
+    mesh = process_model(MESHES[mesh_name](), options)
+    world = facing_camera(mesh, (0.5, 0.5))
+    lit, unlit = slopes(uv_image(ctx, tmp_path, mesh, world))
+    bumped = bump_render(ctx, "NormalMap.fx", mesh, world, texture("dome_normal.png"))
+    plain = bump_render(ctx, "NormalMap.fx", mesh, world, flat("normal"))
+    change = (bumped - plain)[..., :3].mean(axis=-1)
+    assert change[lit].mean() > change[unlit].mean() + 0.05

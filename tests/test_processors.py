@@ -94,7 +94,7 @@ def test_a_wrong_option_value_is_an_fx_error_naming_the_xna_property(
 
 
 def test_xna_names_map_to_fields_and_text_values_parse_as_mgcb_writes_them() -> None:
-    assert len(MODEL_PROCESSOR_PARAMETERS) == 15
+    assert len(MODEL_PROCESSOR_PARAMETERS) == 16  # XNA 4.0's 13, GenerateNormals, TangentFrameMode
     for name in MODEL_PROCESSOR_PARAMETERS:
         field_name, _ = model_parameter(name, getattr(ModelProcessorOptions(), _field(name)))
         assert field_name == _field(name)
@@ -564,3 +564,26 @@ def test_enable_default_lighting_restores_the_rig(ctx: Any) -> None:
     enable_default_lighting(effect)
     assert bool(effect.parameters["LightingEnabled"].value)
     np.testing.assert_allclose(effect.parameters["DirLight0Direction"].value, KEY[0])
+
+
+def test_mikktspace_frames_are_kept_in_the_mesh_and_drawn() -> None:
+    from fxcompat.content import build_vertex_channels, uv_sphere
+
+    # A sphere whose right half has mirrored UVs: MikkTSpace splits the seam vertices.
+    sphere = uv_sphere(16, 8)
+    uvs = sphere.uvs.copy()
+    uvs[:, 0] = np.where(uvs[:, 0] > 0.5, 1.0 - uvs[:, 0], uvs[:, 0])
+    mesh = MeshData(sphere.positions, sphere.faces, sphere.normals, uvs, name="mirrored")
+    options = ModelProcessorOptions(generate_tangent_frames=True, tangent_frame_mode="mikktspace")
+    processed = process_model(mesh, options)
+    assert processed.vertex_count > mesh.vertex_count and processed.face_count == mesh.face_count
+    assert processed.tangents is not None and processed.binormals is not None
+    channels = build_vertex_channels(processed, ("TANGENT0", "BINORMAL0"))
+    np.testing.assert_array_equal(channels["TANGENT0"], processed.tangents)
+    np.testing.assert_array_equal(channels["BINORMAL0"], processed.binormals)
+    # Each output vertex copies an input one: same positions per face corner.
+    np.testing.assert_array_equal(processed.positions[processed.faces], mesh.positions[mesh.faces])
+    xna = process_model(mesh, ModelProcessorOptions(generate_tangent_frames=True))
+    assert xna.vertex_count == mesh.vertex_count and xna.tangents is not None
+    with pytest.raises(ValueError, match="must be 'xna'"):
+        model_parameter("TangentFrameMode", "lengyel")

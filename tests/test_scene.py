@@ -356,7 +356,7 @@ def test_an_unknown_processor_key_lists_xnas_property_names(lab: Path) -> None:
         "ModelProcessor property names: ColorKeyColor, ColorKeyEnabled, DefaultEffect, "
         "GenerateMipmaps, GenerateTangentFrames, PremultiplyTextureAlpha, "
         "PremultiplyVertexColors, ResizeTexturesToPowerOfTwo, RotationX, RotationY, RotationZ, "
-        "Scale, SwapWindingOrder, TextureFormat, GenerateNormals"
+        "Scale, SwapWindingOrder, TextureFormat, GenerateNormals, TangentFrameMode"
     )
     assert (source.strip(), caret.strip()) == ("Scael = 2", "^~~~~")
 

@@ -47,13 +47,17 @@ class MeshData:
     # One triangle mesh in XNA conventions. positions (n, 3) float32; faces (m, 3) int32 vertex
     # indices, clockwise-front; normals (n, 3) float32 or None when the file had none; uvs (n, 2)
     # float32 D3D texture coordinates ((0, 0) top-left) or None; colors (n, 4) float32 RGBA in
-    # [0, 1] or None; name: what messages call the mesh (the file name for a loaded model).
+    # [0, 1] or None; name: what messages call the mesh (the file name for a loaded model);
+    # tangents, binormals (n, 3) float32: tangent frames the content processor built (with
+    # GenerateTangentFrames), drawn as TANGENT0/BINORMAL0 instead of frames made at draw time.
     positions: F32
     faces: I32
     normals: F32 | None
     uvs: F32 | None
     colors: F32 | None
     name: str
+    tangents: F32 | None
+    binormals: F32 | None
 
     def __init__(
         self,
@@ -63,6 +67,8 @@ class MeshData:
         uvs: ArrayLike | None = None,
         colors: ArrayLike | None = None,
         name: str = "mesh",
+        tangents: ArrayLike | None = None,
+        binormals: ArrayLike | None = None,
     ) -> None:
         """Copy every array to a C-contiguous, read-only array of the field's dtype and shape.
 
@@ -77,6 +83,8 @@ class MeshData:
             ("normals", normals, 3),
             ("uvs", uvs, 2),
             ("colors", colors, 4),
+            ("tangents", tangents, 3),
+            ("binormals", binormals, 3),
         ):
             frozen = None if value is None else _frozen(value, width, field_name, n)
             object.__setattr__(self, field_name, frozen)
@@ -296,8 +304,8 @@ class _ChannelBuilder:
         builders: dict[str, Callable[[], F32]] = {
             "POSITION0": lambda: self.mesh.positions,
             "NORMAL0": self.normals,
-            "TANGENT0": lambda: self.frames(semantic).tangents,
-            "BINORMAL0": lambda: self.frames(semantic).binormals,
+            "TANGENT0": lambda: self.stored_frame("tangents", semantic),
+            "BINORMAL0": lambda: self.stored_frame("binormals", semantic),
             "TEXCOORD0": lambda: self.uvs(semantic),
             "COLOR0": self.colors,
         }
@@ -306,6 +314,15 @@ class _ChannelBuilder:
             raise FxError.at(Code.CONTENT, self._unsupported(semantic))
         # A fresh writable copy: callers may transform channels, and MeshData arrays are read-only.
         return np.array(builder(), dtype=np.float32, order="C", copy=True)
+
+    def stored_frame(self, which: str, semantic: str) -> F32:
+        """The mesh's own tangents or binormals (built by the content processor), else the
+        frames built now."""
+        stored: F32 | None = getattr(self.mesh, which)
+        if stored is not None:
+            return stored
+        frames: F32 = getattr(self.frames(semantic), which)
+        return frames
 
     def _unsupported(self, semantic: str) -> str:
         if semantic.startswith(("TEXCOORD", "COLOR")):

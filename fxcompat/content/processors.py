@@ -23,7 +23,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from fxcompat.content.mesh import MeshData, build_vertex_channels
-from fxcompat.content.tangents import generate_normals
+from fxcompat.content.tangents import generate_normals, tangent_frames
 from fxcompat.content.textures import (
     TextureData,
     apply_color_key,
@@ -92,6 +92,12 @@ def _check_effect(value: Any) -> str:
     return "BasicEffect"
 
 
+def _check_tangent_mode(value: Any) -> str:
+    if value not in ("xna", "mikktspace"):
+        raise ValueError("must be 'xna' (XNA's CalculateTangentFrames) or 'mikktspace'")
+    return str(value)
+
+
 def _check_format(value: Any) -> str:
     if value != "Color":
         reason = "fxcompat keeps textures as 8-bit RGBA and does not DXT-compress them"
@@ -106,6 +112,7 @@ _CHECKS: dict[str, Callable[[Any], Any]] = {
     "scale": _check_scale,
     "effect": _check_effect,
     "format": _check_format,
+    "tangentmode": _check_tangent_mode,
 }
 
 
@@ -156,6 +163,9 @@ class ModelProcessorOptions:
     swap_winding_order: bool = False
     texture_format: str = "Color"
     generate_normals: bool = False
+    # fxcompat's own, like generate_normals: the frames GenerateTangentFrames builds, XNA's
+    # ("xna") or MikkTSpace's ("mikktspace", which splits vertices where handedness differs).
+    tangent_frame_mode: str = "xna"
 
     def __post_init__(self) -> None:
         _check_fields(self, "ModelProcessor", MODEL_PROCESSOR_PARAMETERS)
@@ -212,6 +222,7 @@ _MODEL_TABLE: dict[str, tuple[str, str]] = {
     "SwapWindingOrder": ("swap_winding_order", "bool"),
     "TextureFormat": ("texture_format", "format"),
     "GenerateNormals": ("generate_normals", "bool"),
+    "TangentFrameMode": ("tangent_frame_mode", "tangentmode"),
 }
 _TEXTURE_TABLE: dict[str, tuple[str, str]] = {
     "ColorKeyColor": ("color_key_color", "color"),
@@ -335,10 +346,11 @@ def process_model(
        none, and for every vertex when `generate_normals` is on.
     4. **PremultiplyVertexColors**: RGB times A, in float64 (kept as float32, not rounded to
        8 bits as XNA's `Color` would be).
-    5. **GenerateTangentFrames**: the frames are built and checked now: a mesh without texture
-       coordinates is an error, and vertices with fallback frames are reported to `sink`.
-       (`MeshData` has no tangent channel; the runtime builds the same frames again for an
-       effect that reads TANGENT0 or BINORMAL0.)
+    5. **GenerateTangentFrames**: the frames are built now and kept in the mesh's `tangents`
+       and `binormals`, which TANGENT0 and BINORMAL0 are drawn from: XNA's
+       (`tangent_frame_mode = "xna"`, one per vertex), or MikkTSpace's ("mikktspace": the
+       vertices it splits are appended and the faces re-indexed). A mesh without texture
+       coordinates is an error; vertices with fallback frames are reported to `sink`.
 
     The result is `mesh` itself when nothing changes.
 
@@ -365,7 +377,8 @@ def process_model(
     )
     result = mesh if unchanged else _processed(mesh, options, linear)
     if options.generate_tangent_frames:
-        _check_tangent_frames(result, tangent_mode, sink)
+        mode = options.tangent_frame_mode if tangent_mode == "xna" else tangent_mode
+        result = _with_tangent_frames(result, mode, sink)
     return result
 
 
@@ -394,14 +407,36 @@ def _unit_rows(rows: NDArray[np.float64]) -> NDArray[np.float64]:
     return result
 
 
-def _check_tangent_frames(mesh: MeshData, mode: str, sink: DiagnosticSink | None) -> None:
+def _with_tangent_frames(mesh: MeshData, mode: str, sink: DiagnosticSink | None) -> MeshData:
+    """`mesh` carrying its tangent frames (TANGENT0/BINORMAL0 are drawn from them): XNA's,
+    one per vertex, or MikkTSpace's, with the vertices it splits appended and the faces
+    re-indexed to them."""
     if mesh.uvs is None:
         raise FxError.at(
             Code.CONTENT,
             f"GenerateTangentFrames is on, but mesh {mesh.name!r} has no texture coordinates: "
             "tangent frames are built from them (turn the option off, or give the model UVs)",
         )
-    build_vertex_channels(mesh, ("TANGENT0",), tangent_mode=mode, sink=sink)
+    normals = (
+        mesh.normals if mesh.normals is not None else generate_normals(mesh.positions, mesh.faces)
+    )
+    if mode == "xna":
+        build_vertex_channels(mesh, ("TANGENT0",), tangent_mode=mode, sink=sink)  # reports
+        frames = tangent_frames(mesh.positions, normals, mesh.uvs, mesh.faces, mode="xna")
+    else:
+        frames = tangent_frames(mesh.positions, normals, mesh.uvs, mesh.faces, mode=mode)
+    source = frames.source
+    colors = mesh.colors[source] if mesh.colors is not None else None
+    return MeshData(
+        mesh.positions[source],
+        frames.faces,
+        frames.normals,
+        mesh.uvs[source],
+        colors,
+        mesh.name,
+        tangents=frames.tangents,
+        binormals=frames.binormals,
+    )
 
 
 def process_texture(
