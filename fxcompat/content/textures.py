@@ -14,6 +14,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from os import PathLike
 from pathlib import Path
+from typing import Protocol
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -83,6 +84,47 @@ class TextureData:
     def depth(self) -> int:
         """Slices of a 3D texture (1 for the others)."""
         return int(self.levels[0].shape[0]) if self.dimension == "3D" else 1
+
+
+class SizedTexture(Protocol):
+    """What `check_dimension` reads of a texture: a `TextureData`, or a render target."""
+
+    @property
+    def name(self) -> str: ...
+
+    @property
+    def dimension(self) -> str: ...
+
+    @property
+    def width(self) -> int: ...
+
+    @property
+    def height(self) -> int: ...
+
+    @property
+    def depth(self) -> int: ...
+
+
+# What each sampler dimension accepts: a 2D sampler reads a 1D texture (it is one), and a 1D
+# sampler reads any 2D image one texel high (a ramp loaded from a 256x1 PNG).
+_ACCEPTS = {"1D": ("1D", "2D"), "2D": ("2D", "1D"), "3D": ("3D",), "CUBE": ("CUBE",)}
+_SPELLED = {"1D": "a 1D", "2D": "a 2D", "3D": "a 3D (volume)", "CUBE": "a cube"}
+
+
+def check_dimension(data: SizedTexture, dimension: str, parameter: str) -> None:
+    """FxError (E0200) unless a sampler of `dimension` can read `data` (the rule both the GL
+    runtime and the reference renderer bind textures by)."""
+    fits = data.dimension in _ACCEPTS[dimension]
+    if fits and dimension == "1D" and data.height != 1:
+        fits = False
+    if not fits:
+        depth = f"x{data.depth}" if data.dimension == "3D" else ""
+        raise FxError.at(
+            Code.PARAMETER,
+            f"texture parameter {parameter!r} is read as {_SPELLED[dimension]} texture, but "
+            f"{data.name!r} is {_SPELLED[data.dimension]} texture "
+            f"({data.width}x{data.height}{depth})",
+        )
 
 
 def _halved(shape: tuple[int, ...], dimension: str) -> tuple[int, ...]:

@@ -25,6 +25,7 @@ from typing import Any
 import numpy as np
 
 from fxcompat.content import MeshData, TextureData, build_vertex_channels
+from fxcompat.content.textures import check_dimension
 from fxcompat.diagnostics import Code, DiagnosticSink, FxError
 from fxcompat.effect.model import Pass, Reference, ShaderRef
 from fxcompat.reference import raster
@@ -441,7 +442,7 @@ class Renderer:
                 f"texture parameter {name!r} holds a GPU texture; "
                 "the reference renderer reads TextureData only",
             )
-        _check_dimension(data, dimension, name or sampler)
+        check_dimension(data, dimension, name or sampler)
         key = (sampler, name, dimension)
         cached = self._units.get(key)
         if cached is None or cached[0] is not data:
@@ -449,18 +450,6 @@ class Renderer:
             cached = (data, unit)
             self._units[key] = cached
         return cached[1]
-
-
-def _check_dimension(data: TextureData, dimension: str, name: str) -> None:
-    fits = data.dimension == dimension or (
-        {data.dimension, dimension} == {"1D", "2D"} and data.height == 1
-    )
-    if not fits:
-        raise FxError.at(
-            Code.PARAMETER,
-            f"texture parameter {name!r} is read as a {dimension} "
-            f"texture, but {data.name!r} is {data.dimension}",
-        )
 
 
 def _half_pixel(effect: Any) -> bool:

@@ -16,9 +16,12 @@ from typing import Any, Protocol, runtime_checkable
 import numpy as np
 
 from fxcompat.content import TextureData
+from fxcompat.content.textures import SizedTexture, check_dimension
 from fxcompat.diagnostics import Code, FxError
 from fxcompat.runtime.gl import gl as runtime_gl
 from fxcompat.runtime.states import GL_MIRROR_CLAMP_TO_EDGE, SamplerSettings
+
+__all__ = ["GpuTexture", "check_dimension", "make_sampler", "upload_texture"]
 
 _BLACK = np.array([0, 0, 0, 255], dtype=np.uint8)
 
@@ -32,45 +35,14 @@ GL_TEXTURE_WRAP = (0x2802, 0x2803, 0x8072)  # S, T, R: D3D's U, V, W
 GL_TEXTURE_LOD_BIAS = 0x8501
 _MIRROR_ONCE_EXTENSIONS = ("GL_ARB_texture_mirror_clamp_to_edge", "GL_EXT_texture_mirror_clamp")
 
-# What each sampler dimension accepts: a 2D sampler reads a 1D texture (it is one), and a 1D
-# sampler reads any 2D image one texel high (a ramp loaded from a 256x1 PNG).
-_ACCEPTS = {"1D": ("1D", "2D"), "2D": ("2D", "1D"), "3D": ("3D",), "CUBE": ("CUBE",)}
-_SPELLED = {"1D": "a 1D", "2D": "a 2D", "3D": "a 3D (volume)", "CUBE": "a cube"}
-
 
 @runtime_checkable
-class GpuTexture(Protocol):
+class GpuTexture(SizedTexture, Protocol):
     """A texture already on the GPU, such as a `RenderTarget`: a texture parameter can take it
     as its value (as XNA samples a RenderTarget2D) and it is bound without an upload."""
 
-    name: str
-    dimension: str
-
     @property
     def texture(self) -> Any: ...
-
-    @property
-    def width(self) -> int: ...
-
-    @property
-    def height(self) -> int: ...
-
-    @property
-    def depth(self) -> int: ...
-
-
-def check_dimension(data: TextureData | GpuTexture, dimension: str, parameter: str) -> None:
-    """FxError (E0200) unless a sampler of `dimension` can read `data`."""
-    fits = data.dimension in _ACCEPTS[dimension]
-    if fits and dimension == "1D" and data.height != 1:
-        fits = False
-    if not fits:
-        raise FxError.at(
-            Code.PARAMETER,
-            f"texture parameter {parameter!r} is read as {_SPELLED[dimension]} texture, but "
-            f"{data.name!r} is {_SPELLED[data.dimension]} texture "
-            f"({data.width}x{data.height}{f'x{data.depth}' if data.dimension == '3D' else ''})",
-        )
 
 
 def upload_texture(ctx: Any, data: TextureData | None, dimension: str = "2D") -> Any:
