@@ -127,6 +127,14 @@ def check_dimension(data: SizedTexture, dimension: str, parameter: str) -> None:
         )
 
 
+def black_texture(dimension: str) -> TextureData:
+    """What an unset texture parameter samples: one opaque black texel of `dimension` (the
+    GL runtime and the reference renderer both bind it)."""
+    shape = {"1D": (1, 1), "2D": (1, 1), "3D": (1, 1, 1), "CUBE": (6, 1, 1)}[dimension]
+    texel = np.array([0, 0, 0, 255], dtype=np.uint8)
+    return TextureData((np.broadcast_to(texel, (*shape, 4)).copy(),), "unset", dimension)
+
+
 def _halved(shape: tuple[int, ...], dimension: str) -> tuple[int, ...]:
     axes = _MIP_AXES[dimension]
     return tuple(max(1, n // 2) if axis in axes else n for axis, n in enumerate(shape))

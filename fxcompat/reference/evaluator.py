@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 
 from fxcompat import ast
+from fxcompat.content.textures import DIMENSIONS
 from fxcompat.diagnostics import Code, FxError
 from fxcompat.reference.intrinsics import MATH, Operands
 from fxcompat.reference.sampling import TextureUnit
@@ -68,7 +69,6 @@ _COMPARE: dict[str, Callable[[Any, Any], Any]] = {
     "==": np.equal,
     "!=": np.not_equal,
 }
-_TEXTURE_DIMS = ("1D", "2D", "3D", "CUBE")
 _LITERAL_KINDS = {"int": Kind.INT, "float": Kind.FLOAT, "bool": Kind.BOOL}  # as the checker types
 Step = tuple[str, Any]  # ('field', name) | ('swizzle', idx) | ('elements', pairs) | ('index', i)
 
@@ -551,7 +551,7 @@ class Evaluator(StatementRunner):
     def texture_call(self, name: str, node: ast.Call) -> Value:
         """tex1D/2D/3D/CUBE with their grad, lod, bias and proj forms (D3D9 samplers)."""
         rest = name[3:]
-        dim = next(d for d in _TEXTURE_DIMS if rest.startswith(d))
+        dim = next(d for d in DIMENSIONS if rest.startswith(d))
         form = rest[len(dim) :]
         sampler = self.eval(node.args[0])
         assert isinstance(sampler, ObjectRef)
@@ -584,7 +584,7 @@ class Evaluator(StatementRunner):
         assert isinstance(texture, ObjectRef) and isinstance(sampler, ObjectRef)
         texture_type = self.type_of(node.obj)
         dim = texture_type.dim if isinstance(texture_type, Texture) else "2D"
-        unit = self.textures(sampler.name, texture.name, dim if dim in _TEXTURE_DIMS else "2D")
+        unit = self.textures(sampler.name, texture.name, dim if dim in DIMENSIONS else "2D")
         coord = np.asarray(self.eval(node.args[1]))
         coords = coord.reshape(coord.shape[0], -1)
         extra = [np.asarray(self.eval(a)) for a in node.args[2:]]

@@ -25,13 +25,13 @@ from typing import Any
 import numpy as np
 
 from fxcompat.content import MeshData, TextureData, build_vertex_channels
-from fxcompat.content.textures import check_dimension
+from fxcompat.content.textures import black_texture, check_dimension
 from fxcompat.diagnostics import Code, DiagnosticSink, FxError
 from fxcompat.effect.model import Pass, Reference, ShaderRef
 from fxcompat.reference import raster
 from fxcompat.reference.evaluator import Evaluator
 from fxcompat.reference.output import Fragments, Framebuffer
-from fxcompat.reference.sampling import TextureUnit, black_texture
+from fxcompat.reference.sampling import TextureUnit
 from fxcompat.reference.values import (
     NDArray,
     Value,

@@ -61,7 +61,6 @@ _ADDRESS = {
     GL_CLAMP_TO_BORDER: "border",
     GL_MIRROR_CLAMP_TO_EDGE: "mirroronce",
 }
-_BLACK = np.array([0, 0, 0, 255], dtype=np.uint8)
 # Cube faces (+X -X +Y -Y +Z -Z): major axis, and the signed axes giving sc and tc.
 _CUBE_AXES = (
     (0, (-1, 2), (-1, 1)),
@@ -71,12 +70,6 @@ _CUBE_AXES = (
     (2, (1, 0), (-1, 1)),
     (2, (-1, 0), (-1, 1)),
 )
-
-
-def black_texture(dimension: str) -> TextureData:
-    """What an unset texture parameter samples: one opaque black texel (as the GL runtime)."""
-    shape = {"1D": (1, 1), "2D": (1, 1), "3D": (1, 1, 1), "CUBE": (6, 1, 1)}[dimension]
-    return TextureData((np.broadcast_to(_BLACK, (*shape, 4)).copy(),), "unset", dimension)
 
 
 @dataclass(frozen=True)

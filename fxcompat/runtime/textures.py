@@ -16,14 +16,13 @@ from typing import Any, Protocol, runtime_checkable
 import numpy as np
 
 from fxcompat.content import TextureData
-from fxcompat.content.textures import SizedTexture, check_dimension
+from fxcompat.content.textures import SizedTexture, black_texture, check_dimension
 from fxcompat.diagnostics import Code, FxError
 from fxcompat.runtime.gl import gl as runtime_gl
 from fxcompat.runtime.states import GL_MIRROR_CLAMP_TO_EDGE, SamplerSettings
 
 __all__ = ["GpuTexture", "check_dimension", "make_sampler", "upload_texture"]
 
-_BLACK = np.array([0, 0, 0, 255], dtype=np.uint8)
 
 GL_TEXTURE0 = 0x84C0
 GL_TEXTURE_3D = 0x806F
@@ -48,7 +47,7 @@ class GpuTexture(SizedTexture, Protocol):
 def upload_texture(ctx: Any, data: TextureData | None, dimension: str = "2D") -> Any:
     """A GL texture of `data` for a sampler of `dimension`; None is one opaque black texel."""
     if data is None:
-        data = _black(dimension)
+        data = black_texture(dimension)
     levels = [np.ascontiguousarray(level) for level in data.levels]
     base = levels[0]
     if data.dimension == "3D":
@@ -95,11 +94,6 @@ def make_sampler(ctx: Any, settings: SamplerSettings) -> Any:
 
 def _has_mirror_once(ctx: Any) -> bool:
     return bool(ctx.version_code >= 440 or set(_MIRROR_ONCE_EXTENSIONS) & set(ctx.extensions))
-
-
-def _black(dimension: str) -> TextureData:
-    shape = {"1D": (1, 1), "2D": (1, 1), "3D": (1, 1, 1), "CUBE": (6, 1, 1)}[dimension]
-    return TextureData((np.broadcast_to(_BLACK, (*shape, 4)).copy(),), "unset", dimension)
 
 
 def _write_level(texture: Any, dimension: str, index: int, level: np.ndarray) -> None:
