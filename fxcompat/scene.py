@@ -209,36 +209,47 @@ def draw_scene(
     """Draw each model with every pass of the current technique, the transform parameters set
     per model; returns (h, w, 4) RGBA, row 0 the top row: uint8, or with `float32=True` the
     unclamped float32 of an RGBA32F target. Alpha is made opaque unless `scene.keep_alpha`."""
+    draw = _draw_reference if scene.renderer == "reference" else _draw_gl
+    image = draw(scene, effect, content, float32)
+    if not scene.keep_alpha:
+        image[..., 3] = 1.0 if float32 else 255
+    return image
+
+
+def _posed_models(
+    scene: Scene, effect: Effect, content: Content
+) -> Iterator[tuple[Span | None, MeshData]]:
+    """Each model's span and mesh, with the effect's transform parameters set for it first
+    (those the scene gives itself are left alone)."""
     explicit = {v.name for v in scene.values} | {t.name for t in scene.textures}
-    if scene.renderer == "reference":
-        return _draw_reference(scene, effect, content, explicit, float32)
+    for model, mesh in zip(scene.models, content.meshes, strict=True):
+        set_transforms(effect, transform_values(model.world, scene.camera, scene.size), explicit)
+        yield model.span, mesh
+
+
+def _draw_gl(scene: Scene, effect: Effect, content: Content, float32: bool) -> npt.NDArray[Any]:
     ctx = effect.ctx
     samples = min(scene.samples, ctx.max_samples) if scene.samples > 1 else 0
     target = RenderTarget(ctx, scene.size, float32=float32, samples=samples)
     try:
         target.clear(scene.clear)
         ctx.viewport = (0, 0, *scene.size)
-        for model, mesh in zip(scene.models, content.meshes, strict=True):
-            values = transform_values(model.world, scene.camera, scene.size)
-            set_transforms(effect, values, explicit)
+        for span, mesh in _posed_models(scene, effect, content):
             for effect_pass in effect.current_technique.passes:
                 effect_pass.apply()
-                with located(model.span):
+                with located(span):
                     effect_pass.draw(mesh)
                 restore_default_states(ctx)
-        image = target.read()
+        return target.read()
     finally:
         target.release()
-    if not scene.keep_alpha:
-        image[..., 3] = 1.0 if float32 else 255
-    return image
 
 
 def _draw_reference(
-    scene: Scene, effect: Effect, content: Content, explicit: set[str], float32: bool
+    scene: Scene, effect: Effect, content: Content, float32: bool
 ) -> npt.NDArray[Any]:
     """`draw_scene` through the numpy reference renderer: no GL context is made. An RGBA8
-    image is quantized as the GL target would be; an npy one is the float64 result."""
+    image is quantized as the GL target would be; an npy one is its float result as float32."""
     from fxcompat.reference import draw_reference, reference_target
 
     if scene.samples > 1:
@@ -248,16 +259,11 @@ def _draw_reference(
             scene.spans.get("samples"),
         )
     target = reference_target(scene.size, scene.clear, rgba8=not float32)
-    for model, mesh in zip(scene.models, content.meshes, strict=True):
-        set_transforms(effect, transform_values(model.world, scene.camera, scene.size), explicit)
-        with located(model.span):
+    for span, mesh in _posed_models(scene, effect, content):
+        with located(span):
             draw_reference(effect, mesh, target)
     image = target.image()  # uint8 for the RGBA8 target
-    if float32:
-        image = image.astype(np.float32)
-    if not scene.keep_alpha:
-        image[..., 3] = 1.0 if float32 else 255
-    return image
+    return image.astype(np.float32) if float32 else image
 
 
 def render_scene(scene: Scene, *, ctx: Any = None, float32: bool | None = None) -> npt.NDArray[Any]:
