@@ -587,3 +587,17 @@ def test_mikktspace_frames_are_kept_in_the_mesh_and_drawn() -> None:
     assert xna.vertex_count == mesh.vertex_count and xna.tangents is not None
     with pytest.raises(ValueError, match="must be 'xna'"):
         model_parameter("TangentFrameMode", "lengyel")
+
+
+@pytest.mark.parametrize("mode", ["xna", "mikktspace"])
+def test_bad_uvs_under_generate_tangent_frames_are_a_located_content_error(mode: str) -> None:
+    from fxcompat.content import uv_sphere
+
+    sphere = uv_sphere(8, 4)
+    uvs = sphere.uvs.copy()
+    uvs[3] = np.nan
+    mesh = MeshData(sphere.positions, sphere.faces, sphere.normals, uvs, name="broken")
+    options = ModelProcessorOptions(generate_tangent_frames=True, tangent_frame_mode=mode)
+    with pytest.raises(FxError, match="mesh 'broken'") as raised:
+        process_model(mesh, options)
+    assert raised.value.diagnostics[0].code is Code.CONTENT

@@ -397,6 +397,13 @@ class _ChannelBuilder:
             )
 
 
+def mesh_tangent_frames(mesh: MeshData, mode: str, sink: DiagnosticSink | None) -> TangentFrames:
+    """`tangent_frames` of `mesh` in `mode` ("xna", or "mikktspace", which splits vertices)
+    against its normals (generated where it has none); bad input is an FxError (E0100) naming
+    the mesh, and fallback frames and shared mirror seams are reported to `sink`."""
+    return _ChannelBuilder(mesh, mode, sink).frames("TANGENT0")
+
+
 def build_vertex_channels(
     mesh: MeshData,
     semantics: Iterable[str],

@@ -22,8 +22,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from fxcompat.content.mesh import MeshData, build_vertex_channels
-from fxcompat.content.tangents import generate_normals, tangent_frames
+from fxcompat.content.mesh import MeshData, mesh_tangent_frames
+from fxcompat.content.tangents import generate_normals
 from fxcompat.content.textures import (
     TextureData,
     apply_color_key,
@@ -417,14 +417,7 @@ def _with_tangent_frames(mesh: MeshData, mode: str, sink: DiagnosticSink | None)
             f"GenerateTangentFrames is on, but mesh {mesh.name!r} has no texture coordinates: "
             "tangent frames are built from them (turn the option off, or give the model UVs)",
         )
-    normals = (
-        mesh.normals if mesh.normals is not None else generate_normals(mesh.positions, mesh.faces)
-    )
-    if mode == "xna":
-        build_vertex_channels(mesh, ("TANGENT0",), tangent_mode=mode, sink=sink)  # reports
-        frames = tangent_frames(mesh.positions, normals, mesh.uvs, mesh.faces, mode="xna")
-    else:
-        frames = tangent_frames(mesh.positions, normals, mesh.uvs, mesh.faces, mode=mode)
+    frames = mesh_tangent_frames(mesh, mode, sink)
     source = frames.source
     colors = mesh.colors[source] if mesh.colors is not None else None
     return MeshData(
