@@ -82,6 +82,8 @@ VIEWPORT = frozenset(
 )
 SIZE = frozenset({"size", "dim", "dims", "dimension", "dimensions", "extent", "pixel", "wh"})
 _TO = frozenset({"to", "toward", "towards"})
+# Light a surface gives off itself: zero (XNA's default) is right when nothing sets it.
+_EMITTED = frozenset({"emissive", "emission", "emit", "glow", "illum", "incandescence"})
 
 # Texture words, by what the texture holds.
 TEXTURE_ROLES: tuple[tuple[str, frozenset[str]], ...] = (
@@ -319,7 +321,7 @@ def _kind(rest: frozenset[str]) -> str | None:
         return "viewport_size"
     if rest & (MATERIAL | {"diffuse"}) and rest <= MATERIAL | COLOR:
         return "diffuse_color"  # the surface's own colour: DiffuseColor, MaterialDiffuse
-    if rest & COLOR - {"diffuse"}:
+    if rest & COLOR - {"diffuse"} and not rest & _EMITTED:
         return "color"  # FogColor, OutlineColor, ColorA: a colour of something
     return None
 

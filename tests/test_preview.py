@@ -195,7 +195,16 @@ def test_real_world_names_mean_their_role(name: str, kind: str) -> None:
 
 @pytest.mark.parametrize(
     "name",
-    ["Position", "Time", "LightViewProjection", "EyeDirection", "LightDirOffset", "Bumpiness"],
+    [
+        "Position",
+        "Time",
+        "LightViewProjection",
+        "EyeDirection",
+        "LightDirOffset",
+        "Bumpiness",
+        "EmissiveColor",  # light the surface gives off: zero when unset, as in XNA
+        "GlowColor",
+    ],
 )
 def test_near_misses_name_no_role(name: str) -> None:
     assert role_of(name) is None
