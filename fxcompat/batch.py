@@ -239,21 +239,21 @@ def _translate(task: Task) -> FileResult:
 
 
 def _render(task: Task) -> FileResult:
-    from fxcompat.scene import bind_effect, compile_scene, draw_scene, load_content
+    from fxcompat.scene import compile_scene, draw_compiled
     from fxcompat.scene_file import load_scene
 
     scene = load_scene(task.root / task.file)
+    npy = task.output.endswith(".npy")
     try:
         root = task.include_root or _include_root(task, scene.effect, scene.include_root)
         compiled = compile_scene(scene, task.options.half_pixel_offset, root)
-        content = load_content(scene, compiled)
-        effect = bind_effect(scene, compiled, content, _worker_context())
-        npy = task.output.endswith(".npy")
-        image = draw_scene(scene, effect, content, float32=npy)
+        drawn = draw_compiled(scene, compiled, _worker_context(), float32=npy)
     except FxError as exc:
         _remove_outputs(task)
         return _store(task, _failed(task.file, exc.diagnostics))
-    warnings = task.options.warnings.apply(_unique([*effect.warnings, *content.warnings]))
+    image = drawn.image
+    reported = [*drawn.effect.warnings, *drawn.content.warnings, *drawn.diagnosis]
+    warnings = task.options.warnings.apply(_unique(reported))
     if _has_errors(warnings):  # -W error
         _remove_outputs(task)
         return _store(task, _failed(task.file, warnings))

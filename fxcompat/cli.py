@@ -644,7 +644,7 @@ def run_examples(args: argparse.Namespace) -> int:
 
 def run_render(args: argparse.Namespace) -> int:
     from fxcompat.outputs import output_format, write_image
-    from fxcompat.scene import bind_effect, compile_scene, draw_scene, load_content
+    from fxcompat.scene import compile_scene, draw_compiled
 
     reporter = Reporter.of(args)
     if args.effect is not None:
@@ -663,28 +663,19 @@ def run_render(args: argparse.Namespace) -> int:
     compiled = compile_scene(scene, half_pixel_offset=args.d3d9_half_pixel)
     reporter.warnings(compiled.warnings)
     timings.update(compiled.timings)
-    mark = time.perf_counter()
-    bindings: list[Binding] = []
+    chosen: list[Binding] = []
     if args.model is None and not (args.effect is not None and is_scene_file(args.effect)):
-        scene = _chosen_model(scene, compiled, bindings)
-    content = load_content(scene, compiled)
-    timings["content"] = time.perf_counter() - mark
+        scene = _chosen_model(scene, compiled, chosen)
+    drawn = draw_compiled(scene, compiled, float32=fmt == "npy", bindings=chosen)
+    timings.update(drawn.timings)
+    reporter.warnings(drawn.warnings(compiled))
     mark = time.perf_counter()
-    effect = bind_effect(scene, compiled, content, bindings=bindings)
-    image = draw_scene(scene, effect, content, float32=fmt == "npy")
-    timings["render"] = time.perf_counter() - mark
-    reporter.warnings(
-        [*content.warnings, *(w for w in effect.warnings if w not in compiled.warnings)]
-    )
-    mark = time.perf_counter()
-    write_image(args.output, image, fmt)
+    write_image(args.output, drawn.image, fmt)
     timings["write"] = time.perf_counter() - mark
     timings["total"] = time.perf_counter() - start
-    for line in [*(b.text for b in bindings[:1] if b.by == "model"), *content.notes]:
-        reporter.note(line)  # the model first, with what its cloud was made of
-    for binding in bindings:
-        if binding.by != "model":
-            reporter.note(binding.text)
+    bindings = drawn.bindings
+    for binding in bindings:  # the model, the vertex inputs filled, then values and textures
+        reporter.note(binding.text)
     if args.json:
         import json
 

@@ -35,7 +35,14 @@ from fxcompat.runtime.states import PassStates
 from fxcompat.source import Span
 from fxcompat.types import Array, Matrix, Scalar, Texture, Vector
 
-__all__ = ["MIN_COLOURS", "MIN_COVERAGE", "explain_empty", "image_score", "meaningful"]
+__all__ = [
+    "MIN_COLOURS",
+    "MIN_COVERAGE",
+    "explain_empty",
+    "image_score",
+    "looks_empty",
+    "meaningful",
+]
 
 MIN_COVERAGE = 0.01  # share of pixels not the clear colour
 MIN_COLOURS = 8  # distinct colours among them
@@ -71,6 +78,14 @@ def meaningful(image: Image, clear: Sequence[float]) -> bool:
     """
     coverage, colours = image_score(image, clear)
     return coverage >= MIN_COVERAGE and colours >= MIN_COLOURS
+
+
+def looks_empty(image: Image, clear: Sequence[float]) -> bool:
+    """Whether `image` shows next to nothing: under MIN_COVERAGE of its pixels covered, or
+    every covered pixel one flat colour. (An image between that and `meaningful`, a few
+    colours, is a real if plain result and is not diagnosed.)"""
+    coverage, colours = image_score(image, clear)
+    return coverage < MIN_COVERAGE or colours <= 1
 
 
 def _rgb8(image: Image) -> npt.NDArray[np.uint8]:

@@ -61,8 +61,9 @@ LIGHT = frozenset(
 )
 DIRECTION = frozenset({"dir", "dirs", "direction", "directions", "vec", "vector"})
 POSITION = frozenset({"pos", "position", "positions", "loc", "location", "pt"})
-# The space a position or direction is given in: world (the default) or view.
-WORLD_SPACE = frozenset({"world", "ws"})
+# The space a position or direction is given in: world (the default) or view. A lone W
+# suffix is world space in a textbook's notation (gEyePosW, gLightVecW).
+WORLD_SPACE = frozenset({"world", "ws", "w"})
 VIEW_SPACE = frozenset({"view", "vs"})
 _SPACE = WORLD_SPACE | VIEW_SPACE | {"space"}
 COLOR = frozenset(

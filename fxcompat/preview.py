@@ -63,7 +63,16 @@ from fxcompat.types import Matrix as MatrixType
 F64 = npt.NDArray[np.float64]
 
 # How a binding was recognised, as `--json` lists it.
-BY = ("semantic", "name", "annotation", "placeholder", "texture shader", "resource", "model")
+BY = (
+    "semantic",
+    "name",
+    "annotation",
+    "placeholder",
+    "texture shader",
+    "resource",
+    "model",
+    "vertex input",
+)
 
 # The rig's values. The key light is upper left front of the origin (the side the default
 # camera at (0, 0, 3) sees), white; KEY_TOWARD points from the origin to it.
@@ -128,6 +137,17 @@ def choose_model(compiled: Any, technique: str | None = None) -> tuple[str, Bind
 
 def model_binding(model: str) -> Binding:
     return Binding(None, f"the built-in {model}", "model", _MODEL_NOTES[model])
+
+
+def content_binding(note: str) -> Binding:
+    """A note of the content stage as a guess: a vertex input filled in
+    (`content.completion`: "TEXCOORD1 ← TEXCOORD0 (the mesh has one UV set)", by "vertex
+    input", the channel its parameter) or what the particle cloud was made of (by "model")."""
+    head, arrow, tail = note.partition(" ← ")
+    if not arrow:
+        return Binding(None, "the particle cloud's values", "model", note)
+    guess, paren, _ = tail.rpartition(" (") if tail.endswith(")") else (tail, "", "")
+    return Binding(head.split()[0], guess if paren else tail, "vertex input", note)
 
 
 # ---- what the technique reads -----------------------------------------------------------------

@@ -14,7 +14,8 @@ and reading it from TOML are `fxcompat.scene_file`'s.
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Mapping
+import time
+from collections.abc import Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -34,6 +35,7 @@ from fxcompat.content import (
     process_model,
     uv_sphere,
 )
+from fxcompat.content.completion import complete_inputs
 from fxcompat.content.particles import describe_cloud, particle_cloud
 from fxcompat.content.primitives import clip_quad, preview_torus, y_up
 from fxcompat.diagnostics import Code, Diagnostic, DiagnosticSink, FxError
@@ -51,8 +53,10 @@ __all__ = [
     "BASIC_EFFECT",
     "DEFAULT_LIGHTING",
     "Content",
+    "Rendered",
     "basic_effect_technique",
     "bind_effect",
+    "draw_compiled",
     "draw_scene",
     "enable_default_lighting",
     "load_content",
@@ -139,6 +143,9 @@ def load_content(scene: Scene, compiled: CompiledEffect | None = None) -> Conten
             with located(model.span):
                 cache[model.source] = process_model(_mesh(model.source), scene.processor, sink=sink)
     meshes = tuple(_drawn(cache[m.source], m.drawn_as) for m in scene.models)
+    if not scene.strict and meshes:
+        compiled = compiled if compiled is not None else compile_scene(scene)
+        meshes = _completed(meshes, compiled, notes)
     textures = {}
     texture_options = scene.processor.texture_options()
     for texture in scene.textures:
@@ -149,6 +156,21 @@ def load_content(scene: Scene, compiled: CompiledEffect | None = None) -> Conten
             else:
                 textures[texture.name] = load_processed_texture(texture.path, texture_options)
     return Content(meshes, textures, tuple(sink.items), tuple(notes))
+
+
+def _completed(
+    meshes: tuple[MeshData, ...], compiled: CompiledEffect, notes: list[str]
+) -> tuple[MeshData, ...]:
+    """The meshes with the vertex inputs the effect reads and they lack filled in
+    (`content.completion`: extra UV and colour sets, the bind pose, one identity instance);
+    each fill is a note, said once however many models share it."""
+    inputs = [a for p in compiled.translation.passes for a in p.interface.attributes]
+    done: dict[int, MeshData] = {}
+    for mesh in meshes:
+        if id(mesh) not in done:
+            done[id(mesh)], filled = complete_inputs(mesh, inputs)
+            notes.extend(n for n in filled if n not in notes)
+    return tuple(done[id(m)] for m in meshes)
 
 
 def vertex_inputs(compiled: CompiledEffect) -> dict[str, int]:
@@ -323,13 +345,61 @@ def _draw_reference(
     return image.astype(np.float32) if float32 else image
 
 
+@dataclass(frozen=True, slots=True)
+class Rendered:
+    # One drawn scene: the image; the effect as it drew (its values set) and the content
+    # drawn; every guess of the preview rig; E0004 warnings saying why nothing shows when the
+    # image is blank (`diagnose.explain_empty`); and the seconds loading and drawing took.
+    image: npt.NDArray[Any]
+    effect: Effect
+    content: Content
+    bindings: tuple[Binding, ...]
+    diagnosis: tuple[Diagnostic, ...]
+    timings: Mapping[str, float]
+
+    def warnings(self, compiled: CompiledEffect) -> list[Diagnostic]:
+        """What loading and drawing reported beyond `compiled`'s own warnings, in order:
+        the content's, the runtime's, then the diagnosis."""
+        drawn = [w for w in self.effect.warnings if w not in compiled.warnings]
+        return [*self.content.warnings, *drawn, *self.diagnosis]
+
+
+def draw_compiled(
+    scene: Scene,
+    compiled: CompiledEffect,
+    ctx: Any = None,
+    *,
+    float32: bool = False,
+    bindings: Sequence[Binding] = (),
+) -> Rendered:
+    """Load, bind and draw `scene` with its compiled effect, as `fxcompat render` does;
+    `bindings` are guesses made before (the rig's choice of model) and lead the list, then
+    the content's notes (the vertex inputs filled in, the particle cloud), then the rig's
+    values and textures. A blank
+    image (`diagnose.looks_empty`) is diagnosed, strict or not: it is never silent."""
+    from fxcompat.diagnose import explain_empty, looks_empty
+    from fxcompat.preview import content_binding
+
+    start = time.perf_counter()
+    content = load_content(scene, compiled)
+    loaded = time.perf_counter()
+    guessed = [*bindings, *map(content_binding, content.notes)]
+    effect = bind_effect(scene, compiled, content, ctx, bindings=guessed)
+    image = draw_scene(scene, effect, content, float32=float32)
+    drawn = time.perf_counter()
+    diagnosis: list[Diagnostic] = []
+    if looks_empty(image, scene.clear):
+        diagnosis = explain_empty(effect, content.meshes, image, scene.clear)
+    timings = {"content": loaded - start, "render": drawn - loaded}
+    if diagnosis:
+        timings["diagnosis"] = time.perf_counter() - drawn
+    return Rendered(image, effect, content, tuple(guessed), tuple(diagnosis), timings)
+
+
 def render_scene(scene: Scene, *, ctx: Any = None, float32: bool | None = None) -> npt.NDArray[Any]:
     """Compile, load, bind and draw `scene`; float32 defaults to the scene's format being npy."""
-    compiled = compile_scene(scene)
-    content = load_content(scene, compiled)
-    effect = bind_effect(scene, compiled, content, ctx)
     wide = scene.format == "npy" if float32 is None else float32
-    return draw_scene(scene, effect, content, float32=wide)
+    return draw_compiled(scene, compile_scene(scene), ctx, float32=wide).image
 
 
 def transform_values(

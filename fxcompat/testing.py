@@ -334,13 +334,12 @@ def render_lab_scene(
 ) -> npt.NDArray[np.uint8]:
     """Draw `scene` as `fxcompat render` does, as (h, w, 4) uint8 RGBA, row 0 the top row;
     its warnings are issued as `FxcompatWarning`s pointing `stacklevel` frames up."""
-    from fxcompat.scene import bind_effect, compile_scene, draw_scene, load_content
+    from fxcompat.scene import compile_scene, draw_compiled
 
     compiled = compile_scene(scene)
-    content = load_content(scene, compiled)
-    effect = bind_effect(scene, compiled, content, ctx)
-    image: npt.NDArray[np.uint8] = draw_scene(scene, effect, content)
-    reported = [*compiled.warnings, *content.warnings, *effect.warnings]
+    drawn = draw_compiled(scene, compiled, ctx)
+    image: npt.NDArray[np.uint8] = drawn.image
+    reported = [*compiled.warnings, *drawn.warnings(compiled)]
     lines = (w.render(snippet=False) for w in reported if w.severity is Severity.WARNING)
     for line in dict.fromkeys(lines):  # each once: the effect repeats the compiler's
         warnings.warn(line, FxcompatWarning, stacklevel=stacklevel)

@@ -7,11 +7,14 @@ or state to change. A normal render gets no diagnosis.
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pytest
+from PIL import Image
 
+from fxcompat.cli import main
 from fxcompat.compiler import compile_effect
 from fxcompat.content import MeshData, make_texture, uv_sphere
 from fxcompat.content.primitives import y_up
@@ -24,6 +27,7 @@ from tests.test_reference import gl_render
 
 SIZE = (64, 64)
 CLEAR = (0.0, 0.0, 0.0, 0.0)
+CORNFLOWER = (100 / 255, 149 / 255, 237 / 255, 1.0)  # render's default clear colour
 
 LIT_FX = """\
 float4x4 WorldViewProjection;
@@ -219,3 +223,44 @@ def test_a_render_with_no_single_cause_says_so(ctx: Any) -> None:
     (message,) = diagnose(ctx, lit(ctx, wvp=tiny))
     assert message.startswith("nothing meaningful was drawn (")
     assert "no single cause was found" in message
+
+
+# ---- where a user meets it: render, strict or not ----------------------------------------------
+
+UNLIT_FX = LIT_FX.format(colour=SHADED, states="").replace(
+    "float3 LightDirection = float3(-0.5, -0.6, -0.6);", "float3 LightDirection;"
+)
+
+
+def test_render_says_why_nothing_shows(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """`render --strict` of an effect whose light nobody sets: the image is written (it is
+    what XNA draws) and the cause is a located warning; `-W error:E0004` makes it a failure
+    that writes nothing."""
+    effect = tmp_path / "unlit.fx"
+    effect.write_text(UNLIT_FX, encoding="utf-8")
+    out = tmp_path / "unlit.png"
+    argv = ["render", str(effect), "--model", "sphere", "--size", "48x48", "--strict"]
+    assert main([*argv, "-o", str(out)]) == 0
+    err = capsys.readouterr().err
+    assert "warning E0004" in err and "LightDirection" in err, err
+    assert out.exists()
+    failed = tmp_path / "failed.png"
+    assert main([*argv, "-o", str(failed), "-W", "error:E0004"]) == 1
+    assert "E0004" in capsys.readouterr().err
+    assert not failed.exists()
+
+
+def test_the_rig_leaves_nothing_to_diagnose(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """The same effect without --strict: the rig sets the transform and the light by name,
+    so the render shows the sphere and no E0004 is said."""
+    effect = tmp_path / "unlit.fx"
+    effect.write_text(UNLIT_FX, encoding="utf-8")
+    out = tmp_path / "lit.png"
+    assert main(["render", str(effect), "--size", "48x48", "-o", str(out)]) == 0
+    err = capsys.readouterr().err
+    assert "E0004" not in err
+    assert "LightDirection ← " in err
+    with Image.open(out) as image:
+        assert meaningful(np.asarray(image.convert("RGBA")), CORNFLOWER)
