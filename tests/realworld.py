@@ -133,7 +133,32 @@ MESHES: dict[str, Callable[[], MeshData]] = {
     "skinned-sphere-d3dcolor": lambda: _skinned(load_model(ROOT / "models" / "sphere.obj"), 255),
     "layered-grid": lambda: _layered(grid(32, 2.0)),
     "lightmapped-sphere": lambda: _lightmapped(load_model(ROOT / "models" / "sphere.obj")),
+    # Hardware instancing's second stream, one instance: its XNA world matrix per vertex, as
+    # four float4 rows (XNA 3.1's sample) or one matrix input (XNA 4.0's, a GLSL port).
+    "instanced-cube": lambda: _instanced(load_model(ROOT / "models" / "cube.x"), "rows"),
+    "instanced-sphere": lambda: _instanced(load_model(ROOT / "models" / "sphere.obj"), "TEXCOORD1"),
+    "instanced-sphere-blendweight": lambda: _instanced(
+        load_model(ROOT / "models" / "sphere.obj"), "BLENDWEIGHT0"
+    ),
 }
+# The one instance's world: turned about y and scaled, so a stream read the wrong way shows.
+INSTANCE_WORLD = xna.create_scale(0.9) @ xna.create_rotation_y(0.6)
+
+
+def _instanced(mesh: MeshData, semantic: str) -> MeshData:
+    """`mesh` with the per-instance stream of one instance at INSTANCE_WORLD: the matrix
+    itself in `semantic` (a (n, 4, 4) channel for a matrix input), or with "rows" its rows in
+    TEXCOORD1-4."""
+    count = len(mesh.positions)
+    world = np.broadcast_to(INSTANCE_WORLD, (count, 4, 4))
+    if semantic == "rows":
+        channels = {f"TEXCOORD{k + 1}": np.ascontiguousarray(world[:, k]) for k in range(4)}
+    else:
+        channels = {semantic: np.ascontiguousarray(world)}
+    return MeshData(
+        mesh.positions, mesh.faces, mesh.normals, mesh.uvs, mesh.colors, mesh.name,
+        channels=channels,
+    )  # fmt: skip
 
 
 def _coloured_quad() -> MeshData:

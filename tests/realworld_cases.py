@@ -44,10 +44,6 @@ SAS = {"WorldITXf": WORLD_INVERSE_TRANSPOSE, "WvpXf": WORLD_VIEW_PROJECTION}
 # Each message is the first error, exactly. Where patching the form away (in a scratch copy)
 # showed what the effect meets next, the comment says so.
 
-INSTANCE_MATRIX = (
-    "vertex input 'TEXCOORD1' reads a channel mesh 'cube.x' does not have (it has POSITION0, "
-    "NORMAL0, TEXCOORD0, TANGENT0, BINORMAL0, COLOR0)"
-)
 SYNTAX = "syntax error: unexpected "
 DEPENDENT_READS = Refusal(
     "reference",
@@ -241,16 +237,10 @@ EFFECTS: tuple[Effect, ...] = (
         (
             Shot(
                 "HardwareInstancing",
-                model="cube",
+                model="instanced-cube",
                 view="close",
                 values=XNA,
                 textures={"Texture": "brick"},
-                refusal=Refusal(
-                    "render",
-                    INSTANCE_MATRIX,
-                    "a float4x4 vertex input over TEXCOORD1-4 (the per-instance matrix of a "
-                    "second vertex stream), which the cube model does not carry",
-                ),
             ),
             Shot(
                 "NoInstancing",

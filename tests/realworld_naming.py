@@ -66,24 +66,6 @@ def _effect(name: str, *shots: Shot) -> Effect:
     return Effect(f"naming/{name}.fx", shots)
 
 
-# A matrix vertex input (the per-instance world of hardware instancing) is refused at render:
-# no mesh channel holds one. The rig's "one identity instance" is what draws these.
-MATRIX_INPUT = (
-    "the matrix vertex input {} cannot be drawn: a mesh channel holds one to four floats per "
-    "vertex, and fxcompat draws one instance with no per-instance vertex stream (hardware "
-    "instancing)"
-)
-
-
-def _instance_refusal(semantic: str) -> Refusal:
-    return Refusal(
-        "render",
-        MATRIX_INPUT.format(semantic),
-        f"a float4x4 vertex input over {semantic} (the per-instance world matrix of a second "
-        "vertex stream)",
-    )
-
-
 ANISOTROPIC = Refusal(
     "reference",
     DISAGREE,
@@ -471,9 +453,9 @@ NAMING: tuple[Preview, ...] = (
             "glsl-port-instancing",
             Shot(
                 "Instanced",
+                model="instanced-sphere",
                 values={"view": VIEW, "projection": PROJECTION, "lightDir": SUN_DOWN},
                 textures={"texture_diffuse1": "brick"},
-                refusal=_instance_refusal("TEXCOORD1"),
             ),
         ),
         "GLSL port, instancing (aInstanceMatrix, texture_diffuse1)",
@@ -643,9 +625,9 @@ NAMING: tuple[Preview, ...] = (
             "xna-instanced-blendweight",
             Shot(
                 "HardwareInstancing",
+                model="instanced-sphere-blendweight",
                 values={"View": VIEW, "Projection": PROJECTION, "LightDirection": SUN_DOWN},
                 textures={"Texture": "brick"},
-                refusal=_instance_refusal("BLENDWEIGHT0"),
             ),
         ),
         "XNA 4.0 hardware instancing (float4x4 instanceTransform : BLENDWEIGHT)",

@@ -760,9 +760,11 @@ def test_strict_renders_as_xna_leaves_it(
     assert "render --strict needs --model" in capsys.readouterr().err
     command = ["render", str(lab), "--model", "sphere", "--size", "32x32", "--strict"]
     assert main([*command, "-o", str(out)]) == 0
-    assert capsys.readouterr().err == ""
+    # WorldViewProjection is zero: every vertex at the origin, nothing drawn, and said so
+    err = capsys.readouterr().err
+    assert "note:" not in err, "--strict still guessed"
+    assert "warning E0004: the position transform is zero: 'matWorldViewProj'" in err, err
     image = np.asarray(Image.open(out))
-    # WorldViewProjection is zero: every vertex at the origin, nothing drawn
     assert np.all(image[..., :3] == (100, 149, 237))
     scene = tmp_path / "lab.toml"
     scene.write_text('effect = "lab.fx"\nstrict = true\n[[model]]\npath = "sphere"\n')

@@ -130,7 +130,8 @@ def test_strict_turns_the_rig_off(
         assert preview.missing in stderr, stderr
         return
     assert status == 0, stderr
-    assert report_of(stdout, output)["bindings"] == [], "--strict still guessed"
+    guessed = [b for b in report_of(stdout, output)["bindings"] if b["by"] != "model"]
+    assert guessed == [], "--strict still guessed"  # (a particle cloud says what it holds)
     if preview.strict == BLANK:
         coverage, colours = drawn(rendered_image(output))
         assert coverage < MIN_COVERAGE or colours < MIN_COLOURS, (

@@ -58,7 +58,7 @@ void main()
     fx_arg0.aPos = a_POSITION0;
     fx_arg0.aNormal = a_NORMAL0;
     fx_arg0.aTexCoords = a_TEXCOORD0;
-    fx_arg0.aInstanceMatrix = a_TEXCOORD1;
+    fx_arg0.aInstanceMatrix = transpose(a_TEXCOORD1);
     VertexOut fx_result = vert(fx_arg0);
     vec4 fx_position = fx_result.Position;
     gl_Position = vec4(fx_position.x, -fx_position.y, 2.0 * fx_position.z - fx_position.w, fx_position.w);

@@ -65,7 +65,7 @@ void main()
     fx_arg0.Position = a_POSITION0;
     fx_arg0.Normal = a_NORMAL0;
     fx_arg0.TextureCoordinate = a_TEXCOORD0;
-    fx_arg1 = a_BLENDWEIGHT0;
+    fx_arg1 = transpose(a_BLENDWEIGHT0);
     VertexShaderOutput fx_result = InstancedVS(fx_arg0, fx_arg1);
     vec4 fx_position = fx_result.Position;
     gl_Position = vec4(fx_position.x, -fx_position.y, 2.0 * fx_position.z - fx_position.w, fx_position.w);
