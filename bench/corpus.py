@@ -151,6 +151,83 @@ def realworld_rate() -> None:
     write_section("bench/corpus.py", report)
 
 
+# ---- dropped in: no options at all ----------------------------------------------------------
+
+DROP_IN_SIZE = "256x256"
+
+
+def drop_in(effect: Path, out: Path, *extra: str) -> tuple[bool, str | None]:
+    """`fxcompat render EFFECT -o OUT [EXTRA]` in process, as a student drops a file in:
+    (whether the image is `diagnose.meaningful`, the first E0004 cause said, if any)."""
+    import contextlib
+    import io
+
+    import numpy as np
+    from PIL import Image
+
+    from fxcompat.cli import main
+    from fxcompat.diagnose import meaningful
+
+    err = io.StringIO()
+    with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
+        status = main(["render", str(effect), "--size", DROP_IN_SIZE, "-o", str(out), *extra])
+    said = [line for line in err.getvalue().splitlines() if "E0004" in line]
+    if status != 0:
+        return False, "refused: " + (err.getvalue().strip().splitlines() or ["?"])[0]
+    with Image.open(out) as image:
+        rgba = np.asarray(image.convert("RGBA"))
+    return meaningful(rgba, (100 / 255, 149 / 255, 237 / 255, 1.0)), (said or [None])[0]
+
+
+def drop_in_report() -> str:
+    """How many real-world effects render meaningfully with no options (the preview rig),
+    and with `--strict --model sphere` (the rig off, as before it): the rate, and for the
+    strict renders how many blank ones were explained (an E0004 cause said)."""
+    import tempfile
+
+    files = sorted({e.file for e in EFFECTS})
+    rig = strict = explained = blank = 0
+    missed: list[str] = []
+    with tempfile.TemporaryDirectory() as folder:
+        out = Path(folder) / "drop-in.png"
+        for file in files:
+            drawn, _ = drop_in(file, out)
+            rig += drawn
+            if not drawn:
+                missed.append(file.relative_to(rw.REALWORLD).as_posix())
+            drawn, cause = drop_in(file, out, "--strict", "--model", "sphere")
+            strict += drawn
+            if not drawn:
+                blank += 1
+                explained += cause is not None
+    n = len(files)
+    lines = [
+        "# Dropped in",
+        "",
+        f"Every real-world effect ({n}) rendered with `fxcompat render FX -o OUT.png --size "
+        f"{DROP_IN_SIZE}` and nothing else, scored as `diagnose.meaningful` (≥ 1 % of the "
+        "pixels covered, ≥ 8 colours):",
+        "",
+        "| run | meaningful | of | rate |",
+        "|---|---:|---:|---:|",
+        f"| no options (the preview rig) | {rig} | {n} | {rig / n:.0%} |",
+        f"| `--strict --model sphere` (no rig) | {strict} | {n} | {strict / n:.0%} |",
+        "",
+        f"Of the {blank} strict renders that are not meaningful (blank, flat, or refused for a "
+        f"vertex input the sphere lacks), {explained} were written with an E0004 cause.",
+    ]
+    if missed:
+        lines += ["", "Not meaningful with the rig: " + ", ".join(f"`{m}`" for m in missed)]
+    return "\n".join(lines) + "\n"
+
+
+def drop_in_rate() -> None:
+    report = drop_in_report()
+    print("\n" + report, end="")
+    write_section("bench/corpus.py:drop-in", report)
+
+
 if __name__ == "__main__":
     speed()
     realworld_rate()
+    drop_in_rate()

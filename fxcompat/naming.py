@@ -86,6 +86,10 @@ _TO = frozenset({"to", "toward", "towards"})
 # Light a surface gives off itself: zero (XNA's default) is right when nothing sets it.
 _EMITTED = frozenset({"emissive", "emission", "emit", "glow", "illum", "incandescence"})
 
+# A filter's weights (SampleWeights, TapWeights, g_BlurKernel): the words that may go with them.
+_WEIGHTS = frozenset({"weight", "weights", "kernel"})
+_FILTER = frozenset({"sample", "samples", "tap", "taps", "blur", "gauss", "gaussian", "filter"})
+
 # Texture words, by what the texture holds.
 TEXTURE_ROLES: tuple[tuple[str, frozenset[str]], ...] = (
     ("normal", frozenset({"normal", "normals", "bump", "bumps", "nmap", "nrm", "norm", "dot3"})),
@@ -110,7 +114,7 @@ _TEXTURE_FILLER = frozenset({"map", "sampler", "samp", "s", "t", "tx", "image", 
 _VOCABULARY = frozenset(
     {*PREFIXES, *_FACTORS, *_INVERSE, *_TRANSPOSE, *_INVERSE_TRANSPOSE, *_MATRIX_WORDS}
     | LIGHT | DIRECTION | POSITION | _SPACE | COLOR | INTENSITY | EYE | AMBIENT | SPECULAR
-    | POWER | MATERIAL | RANGE | VIEWPORT | SIZE | _TO | _TEXTURE_FILLER
+    | POWER | MATERIAL | RANGE | VIEWPORT | SIZE | _TO | _TEXTURE_FILLER | _WEIGHTS | _FILTER
     | {"normal", "trans", "map"}
     | {word for _, group in TEXTURE_ROLES for word in group}
 )  # fmt: skip
@@ -301,6 +305,17 @@ def role_of(name: str) -> Role | None:
     toward = True if kind == "light_direction" and rest & _TO else None
     inverse = kind == "viewport_size" and bool(rest & _INVERSE)
     return Role(kind, index, space, toward, inverse)
+
+
+def names_filter_weights(name: str) -> bool:
+    """Whether `name` is a filter's weights: `SampleWeights`, `TapWeights`, `g_BlurKernel`
+    (a weight or kernel word, with at most the words of a filter beside it).
+
+    >>> names_filter_weights("SampleWeights"), names_filter_weights("BoneWeights")
+    (True, False)
+    """
+    rest = frozenset(w for w in strip_prefixes(words(name)) if not w.isdigit())
+    return bool(rest & _WEIGHTS) and rest <= _WEIGHTS | _FILTER
 
 
 def _kind(rest: frozenset[str]) -> str | None:

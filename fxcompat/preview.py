@@ -42,7 +42,15 @@ import numpy as np
 import numpy.typing as npt
 
 from fxcompat.diagnostics import FxError
-from fxcompat.naming import Role, Transform, role_of, texture_role_of, transform_of, words
+from fxcompat.naming import (
+    Role,
+    Transform,
+    names_filter_weights,
+    role_of,
+    texture_role_of,
+    transform_of,
+    words,
+)
 from fxcompat.preview_code import draws_in_clip_space, light_senses, matrix_orientations
 from fxcompat.preview_textures import (
     annotation,
@@ -389,6 +397,12 @@ def _value(
                 value = np.concatenate([value[None], np.zeros((count - 1, *value.shape))])
                 reason += f"; element 0, the other {count - 1} stay zero"
             return value, _binding(parameter.name, guess, by, reason)
+    if count is not None and not isinstance(t, Vector) and names_filter_weights(parameter.name):
+        # A blur's taps the host fills per draw: equal weights keep the texture as it is
+        # (whatever the offsets), where zero weights would draw black.
+        value = np.full(count, 1.0 / count)
+        guess = f"equal weights 1/{count} (a box filter)"
+        return value, _binding(parameter.name, guess, "name", "by name: a filter's weights")
     middle = _range_middle(parameter, t) if count is None else None
     if middle is None:
         return None

@@ -15,11 +15,11 @@ names beside the effect, the texels of its D3DX texture shader, or a placeholder
   cube the direction to the texel's centre on its face (unnormalized, face axes as D3D's
   cube maps lay them); its `PSIZE` input, if it has one, the texel's size. A scalar result
   fills all four channels, as a `COLOR` output register replicates it.
-- **Placeholders** (generated here, deterministic): a grey checker for colour maps and
-  anything unnamed, bumps (a tiling height field through `height_to_normal_map`, DirectX
-  green) for normal maps, the same height field for height maps, the shipped sky cube for
-  cube and environment maps, mid grey for specular or gloss maps, a grey ramp for ramps and
-  toon look-ups.
+- **Placeholders** (generated here, deterministic): a checker over a colour gradient for
+  colour maps and anything unnamed, bumps (a tiling height field through
+  `height_to_normal_map`, DirectX green) for normal maps, the same height field for height
+  maps, the shipped sky cube for cube and environment maps, mid grey for specular or gloss
+  maps, a grey ramp for ramps and toon look-ups.
 
 `placeholder` and `resource_file` are pure; `fill_texture_shader` needs the effect's typed
 module. The rig (`fxcompat.preview`) decides which applies and reports it.
@@ -106,7 +106,7 @@ def _placeholder_2d(kind: str) -> TextureData:
         return make_texture(_grey(np.full((4, 4), 0.5)), name="mid grey")
     if kind == "ramp":
         return _ramp(4)
-    return make_texture(_grey(_checker((_SIDE, _SIDE))), name="placeholder checker")
+    return make_texture(_tinted_checker(), name="placeholder checker")
 
 
 def bump_heights(side: int = _SIDE) -> F64:
@@ -125,6 +125,18 @@ def _checker(shape: tuple[int, ...]) -> F64:
         parity = parity + index.reshape([-1 if a == axis else 1 for a in range(len(shape))])
     values: F64 = np.where(parity % 2 == 0, 0.8, 0.35)
     return values
+
+
+def _tinted_checker() -> npt.NDArray[np.uint8]:
+    """The colour placeholder: the checker over a smooth gradient (red rising along u, green
+    along v, blue falling along u), opaque. The gradient shows which way the UVs run and
+    gives a post-processing effect (a grey-scale, a threshold, a blur) many colours to work
+    on; a grey checker would leave it two."""
+    u = (np.arange(_SIDE) + 0.5) / _SIDE
+    red, green = np.meshgrid(0.25 + 0.75 * u, 0.25 + 0.75 * u)
+    tint = np.stack([red, green, 1.0 - 0.75 * red + 0.1875], axis=-1)
+    rgb = texels(tint * _checker((_SIDE, _SIDE))[..., None] * 255.0)
+    return np.concatenate([rgb, np.full((_SIDE, _SIDE, 1), 255, np.uint8)], axis=-1)
 
 
 def _grey(values: F64) -> npt.NDArray[np.uint8]:

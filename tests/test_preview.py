@@ -36,6 +36,7 @@ from fxcompat.scene import (
 )
 from fxcompat.scene_file import Model, Value, compose_world, load_scene, one_model_scene
 from fxcompat.source import SourceFile
+from fxcompat.testing import FxcompatWarning
 from tests.conftest import ROOT
 from tests.effects import lines
 
@@ -252,8 +253,9 @@ def test_the_placeholders_by_role_and_sampler_type() -> None:
     assert label == "a placeholder checker" and checker.dimension == "2D"
     level = checker.levels[0]
     assert level.shape == (256, 256, 4) and len(checker.levels) == 9  # with its mip chain
-    assert level[0, 0].tolist() == [204, 204, 204, 255]  # light first, then dark
-    assert level[0, 32].tolist() == level[32, 0].tolist() == [89, 89, 89, 255]
+    # light first, then dark: 0.8 and 0.35 of the gradient's colour there
+    assert level[0, 0].tolist() == [51, 51, 204, 255]
+    assert level[0, 32, 2] < 0.5 * level[0, 31, 2] and level[32, 0, 2] < 0.5 * level[31, 0, 2]
     assert placeholder(None, "2D")[0] is checker  # a name that says nothing: the checker too
 
     bumps, label = placeholder("normal", "2D")
@@ -839,7 +841,12 @@ def test_fxcompat_render_takes_strict_and_draws_what_the_command_draws(
         out = tmp_path / f"cli{len(flags)}.png"
         command = ["render", str(lab), "--model", "sphere", "--size", "40x40", *flags]
         assert main([*command, "-o", str(out)]) == 0
-        image = fxcompat_render(lab, model="sphere", size=(40, 40), strict=bool(flags))
+        if flags:  # strict: the zero transform draws nothing, and the plugin says why
+            with pytest.warns(FxcompatWarning) as said:
+                image = fxcompat_render(lab, model="sphere", size=(40, 40), strict=True)
+            assert any("E0004: the position transform is zero" in str(w.message) for w in said)
+        else:
+            image = fxcompat_render(lab, model="sphere", size=(40, 40))
         np.testing.assert_array_equal(image, np.asarray(Image.open(out).convert("RGBA")))
 
 
@@ -848,3 +855,38 @@ def test_scenes_set_what_they_need_so_the_rig_changes_none(ctx: Any) -> None:
         scene = dataclasses.replace(load_scene(scene_file), size=(48, 48))
         strict = render_scene(dataclasses.replace(scene, strict=True), ctx=ctx)
         np.testing.assert_array_equal(render_scene(scene, ctx=ctx), strict, err_msg=scene_file.name)
+
+
+def test_a_blur_s_unset_weights_keep_the_texture(tmp_path: Path) -> None:
+    """A post-processing blur whose host fills the taps per draw: the rig gives its weights
+    1/N each (a box filter), which keeps the texture as it is whatever the offsets; a name
+    that is no filter's (BoneWeights) is left alone."""
+    source = lines(
+        "sampler Source : register(s0);",
+        "float2 TapOffsets[5];",
+        "float TapWeights[5];",
+        "float BoneWeights[3];",
+        "float4 PS(float2 uv : TEXCOORD0) : COLOR0 {",
+        "    float4 sum = BoneWeights[0];",
+        "    for (int i = 0; i < 5; i++) sum += TapWeights[i] * tex2D(Source, uv + TapOffsets[i]);",
+        "    return sum;",
+        "}",
+        "technique T { pass P { PixelShader = compile ps_2_0 PS(); } }",
+    )
+    effect, found = rig(tmp_path, source, model="quad")
+    np.testing.assert_allclose(effect.parameters["TapWeights"].value, np.full(5, 0.2))
+    assert found["TapWeights"].text == (
+        "TapWeights ← equal weights 1/5 (a box filter) (by name: a filter's weights)"
+    )
+    assert "BoneWeights" not in found and "TapOffsets" not in found
+
+
+def test_the_colour_placeholder_has_colours_to_work_on() -> None:
+    """The checker of an unnamed or colour texture runs over a gradient: a grey-scale or
+    threshold effect on it still shows many colours, and its corners tell u from v."""
+    texture, name = placeholder(None, "2D")
+    rgba = texture.levels[0]
+    assert name == "a placeholder checker"
+    assert len(np.unique(rgba.reshape(-1, 4), axis=0)) >= 64
+    top_right, bottom_left = rgba[0, -1, :3].astype(int), rgba[-1, 0, :3].astype(int)
+    assert top_right[0] > top_right[1] and bottom_left[1] > bottom_left[0]  # red along u
