@@ -186,7 +186,7 @@ def drop_in_report() -> str:
     import tempfile
 
     files = sorted({e.file for e in EFFECTS})
-    rig = strict = explained = blank = 0
+    rig = strict = explained = blank = refused = 0
     missed: list[str] = []
     with tempfile.TemporaryDirectory() as folder:
         out = Path(folder) / "drop-in.png"
@@ -199,7 +199,8 @@ def drop_in_report() -> str:
             strict += drawn
             if not drawn:
                 blank += 1
-                explained += cause is not None
+                refused += cause is not None and cause.startswith("refused: ")
+                explained += cause is not None and not cause.startswith("refused: ")
     n = len(files)
     lines = [
         "# Dropped in",
@@ -213,8 +214,9 @@ def drop_in_report() -> str:
         f"| no options (the preview rig) | {rig} | {n} | {rig / n:.0%} |",
         f"| `--strict --model sphere` (no rig) | {strict} | {n} | {strict / n:.0%} |",
         "",
-        f"Of the {blank} strict renders that are not meaningful (blank, flat, or refused for a "
-        f"vertex input the sphere lacks), {explained} were written with an E0004 cause.",
+        f"Of the {blank} strict renders that are not meaningful, {refused} were refused with a "
+        f"located error (a vertex input the sphere lacks), {explained} were written with an "
+        f"E0004 cause, and {blank - refused - explained} with none.",
     ]
     if missed:
         lines += ["", "Not meaningful with the rig: " + ", ".join(f"`{m}`" for m in missed)]
