@@ -21,6 +21,7 @@ import pytest
 from PIL import Image
 
 from fxcompat.cli import main
+from fxcompat.testing import FxcompatWarning
 from tests.effects import PASS_THROUGH_VS, lines, one_pass_technique
 
 pytest_plugins = ["pytester"]
@@ -298,9 +299,11 @@ def test_fxcompat_render_gives_what_fxcompat_render_writes(
     out = tmp_path / "cli.png"
     command = ["render", str(effect), "--model", "sphere", "--set", "Tint=0.2,0.4,0.6,1"]
     assert main([*command, "--size", "96x64", "--output", str(out)]) == 0
-    image = fxcompat_render(
-        effect, model="sphere", parameters={"Tint": [0.2, 0.4, 0.6, 1]}, size=(96, 64)
-    )
+    # One flat colour: the image is what the CLI writes, and the plugin says it looks empty
+    with pytest.warns(FxcompatWarning, match="E0004: the colour output is constant"):
+        image = fxcompat_render(
+            effect, model="sphere", parameters={"Tint": [0.2, 0.4, 0.6, 1]}, size=(96, 64)
+        )
     np.testing.assert_array_equal(image, np.asarray(Image.open(out).convert("RGBA")))
 
 
