@@ -60,6 +60,7 @@ gallery: setup
 
 fuzz: setup
 	$(BIN)/python -m tests.fuzzing --seed 1 --count 20000
+	$(BIN)/python -m tests.input_fuzzing --seed 1 --count 600
 
 setup: system-packages $(STAMP) $(MIKK_STAMP)
 
