@@ -25,6 +25,7 @@ from tests.conftest import ROOT
 
 MEMORY_LIMIT = 2 << 30  # bytes of address space a case may map
 TIME_LIMIT = 60.0  # seconds of wall clock a case may take on a busy two-core machine
+PYTHON_WARNING = re.compile(r"^\S+:\d+: [A-Za-z]*Warning: .*$", re.M)
 LOCATED = re.compile(r"^.+\(\d+,\d+\): error [A-Z]\d{4}: ", re.M)
 
 
@@ -80,6 +81,10 @@ def handled(run: Run, *, ok: Sequence[int] = (1,)) -> None:
     assert not run.timed_out, f"still running after the time limit:\n{run.stderr[-2000:]}"
     for sign in ("Traceback (most recent call last)", "MemoryError", "RecursionError"):
         assert sign not in run.stderr, run.stderr[-4000:]
+    # Python's own warnings (the child runs with PYTHONWARNINGS=default) name internal files
+    # and say nothing to a student: fxcompat's warnings are its located diagnostics.
+    leaked = PYTHON_WARNING.search(run.stderr)
+    assert leaked is None, f"a Python warning reached the user: {leaked.group(0)}"
     assert run.status in ok, f"exit status {run.status}, not {tuple(ok)}:\n{run.stderr[-2000:]}"
 
 
