@@ -54,6 +54,7 @@ bench: setup
 	$(BIN)/python bench/tangents.py
 	$(BIN)/python bench/speed_error.py
 	$(BIN)/python bench/batch.py
+	$(BIN)/python bench/startup.py
 
 gallery: setup
 	$(BIN)/python tools/make_gallery.py
