@@ -57,7 +57,7 @@ from fxcompat.ppexpr import IfExpression as _Expr
 from fxcompat.ppexpr import Token as _Tok
 from fxcompat.ppexpr import Where as _Where
 from fxcompat.ppmacros import Expander, Macro, define_body, is_plain, parse_define, render, tokenize
-from fxcompat.source import LineMap, LineOrigin, SourceFile, Span
+from fxcompat.source import LineMap, LineOrigin, SourceFile, Span, split_lines
 
 __all__ = ["PREDEFINED", "Preprocessed", "files_read", "preprocess"]
 
@@ -75,7 +75,8 @@ _NAME_RE = re.compile(r"[A-Za-z_][0-9A-Za-z_]*", re.ASCII)
 _NAME_CHARS = frozenset("0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz_")
 _WORD_CHARS = _NAME_CHARS | {"."}  # what a name or number before a macro's name may end with
 _FEW_MACROS = 32  # up to this many macros, lines are searched for all their names at once
-_CONTINUED_RE = re.compile(r"\\[ \t]*$", re.MULTILINE)  # a backslash ending a line
+# A backslash ending a line, before LF, CR LF, a lone CR or the end of the text.
+_CONTINUED_RE = re.compile(r"\\[ \t]*(?:\r|\n|\Z)")
 _CONDITIONALS = frozenset({"if", "ifdef", "ifndef", "elif", "else", "endif"})
 
 
@@ -181,8 +182,9 @@ class _Logical(NamedTuple):
 
 
 def _splice(text: str) -> list[_Logical]:
-    """Split `text` into lines as `SourceFile.line` does, joining backslash-newline pairs."""
-    physical = text.splitlines()
+    """Split `text` into lines as `SourceFile.line` does (at LF, CR LF and lone CR only),
+    joining backslash-newline pairs."""
+    physical = split_lines(text)
     if not _CONTINUED_RE.search(text):  # the common case, kept fast for big files
         new = tuple.__new__  # several times faster than the NamedTuple constructor
         return [new(_Logical, (number, 1, line)) for number, line in enumerate(physical, 1)]
@@ -260,7 +262,7 @@ def _initial_macros(defines: Mapping[str, str]) -> dict[str, Macro]:
         function_like = "(" in name  # -D 'F(a,b)=...'
         if not function_like and (not _NAME_RE.fullmatch(name) or name == "defined"):
             raise FxError.at(Code.OPTION, f"cannot define {name!r}: not a valid macro name")
-        if len(value.splitlines()) > 1:
+        if len(split_lines(value)) > 1:
             raise FxError.at(Code.OPTION, f"the value of macro {name!r} must be a single line")
         if function_like:
             macro = _function_like_define(name, value)

@@ -21,6 +21,7 @@ from lark.exceptions import (
 )
 
 from fxcompat.diagnostics import Code, FxError
+from fxcompat.source import split_lines
 from fxcompat.suggest import keyword_hint
 
 if TYPE_CHECKING:
@@ -140,7 +141,7 @@ def _case_hint(text: str, offset: int) -> str:
 
 
 def _last_position(text: str) -> tuple[int, int]:
-    lines = text.rstrip().splitlines() or [""]
+    lines = split_lines(text.rstrip()) or [""]
     return len(lines), len(lines[-1]) + 1
 
 

@@ -10,6 +10,27 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+__all__ = ["LineMap", "LineOrigin", "SourceFile", "Span", "split_lines"]
+
+
+def split_lines(text: str) -> list[str]:
+    """The lines of `text`, split at LF, CR LF and lone CR only, without their line breaks;
+    like `str.splitlines` (no empty last line after a final line break) but never splitting
+    at the other characters `splitlines` takes for line breaks.
+
+    >>> split_lines("a\\r\\nb\\rc\\x0cd\\u2028e\\n")
+    ['a', 'b', 'c\\x0cd\\u2028e']
+    """
+    # fxc, like a C compiler, ends a line at LF, CR LF or a lone CR only; form feed, vertical
+    # tab, NEL (U+0085) and the Unicode line and paragraph separators are characters within a
+    # line (whitespace, in a comment or between tokens): they must not shift later lines.
+    if "\r" in text:
+        text = text.replace("\r\n", "\n").replace("\r", "\n")
+    lines = text.split("\n")
+    if lines[-1] == "":
+        lines.pop()
+    return lines
+
 
 @dataclass(frozen=True, slots=True)
 class SourceFile:
@@ -19,7 +40,7 @@ class SourceFile:
 
     def line(self, number: int) -> str:
         """Return line `number` (1-based) without its newline, or '' past the end."""
-        lines = self.text.splitlines()
+        lines = split_lines(self.text)
         return lines[number - 1] if 1 <= number <= len(lines) else ""
 
 

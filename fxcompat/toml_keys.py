@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import re
 
+from fxcompat.source import split_lines
+
 Key = tuple[str | int, ...]  # a key's path: ("model", 1, "scale") is the 2nd [[model]]'s scale
 
 _KEY_PART = r"""[A-Za-z0-9_-]+|"(?:[^"\\]|\\.)*"|'[^']*'"""
@@ -27,7 +29,7 @@ class KeyLocator:
     """
 
     def __init__(self, text: str):
-        self.lines = text.splitlines()
+        self.lines = split_lines(text)
         self.places: dict[Key, tuple[int, int, int]] = {}
         self._scan()
 

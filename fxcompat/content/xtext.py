@@ -23,7 +23,7 @@ from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedTok
 from numpy.typing import NDArray
 
 from fxcompat.diagnostics import Code, FxError
-from fxcompat.source import SourceFile, Span
+from fxcompat.source import SourceFile, Span, split_lines
 
 F64 = NDArray[np.float64]
 I64 = NDArray[np.int64]
@@ -236,7 +236,7 @@ def _syntax_error(exc: UnexpectedInput, source: SourceFile) -> FxError:
         hint = f", expected {' or '.join(expected)}" if 0 < len(expected) <= 4 else ""
         what = f"unexpected {found}{hint}"
         if at_end or at[0] < 1:
-            lines = source.text.rstrip().splitlines() or [""]
+            lines = split_lines(source.text.rstrip()) or [""]
             at = (len(lines), len(lines[-1]) + 1)
     width = len(str(token)) if isinstance(exc, UnexpectedToken) else 1
     return content_error(source, at, f"syntax error: {what}", width)
