@@ -11,6 +11,7 @@ The parser that calls these methods is `lalr.BuildingLark`; `parse.parse` wires 
 from __future__ import annotations
 
 import dataclasses
+import math
 import re
 from collections.abc import Callable
 from typing import Any
@@ -21,6 +22,18 @@ from fxcompat import ast
 from fxcompat.diagnostics import Code, FxError
 from fxcompat.lalr import is_token
 from fxcompat.source import LineMap, Span
+
+# Literal bounds: an integer literal holds at most 64 bits (it is checked by its digits first:
+# Python refuses to convert over 4300); a float literal at or beyond this rounds to infinity
+# as a 32-bit float (the midpoint between the largest float, 3.4028235e38, and 2**128).
+_MAX_INT_LITERAL = 2**64 - 1
+_MAX_INT_DIGITS = 22  # octal digits of 2**64 - 1, the most of any base
+_FLOAT_OVERFLOW = 2.0**128 - 2.0**103
+
+
+def _shown(text: str) -> str:
+    """A literal as a message quotes it: cut to its first 20 characters when longer."""
+    return repr(text) if len(text) <= 24 else f"'{text[:20]}...' ({len(text)} characters)"
 
 
 def _tokens(items: tuple[Any, ...], *types: str) -> tuple[str, ...]:
@@ -465,20 +478,35 @@ class ToAst:
         return ast.Literal(self._int_value(text, meta), "int", text, span=self._span(meta))
 
     def _int_value(self, text: str, meta: Any) -> int:
-        """C's rules, as HLSL's: 0x.. hexadecimal, a leading 0 octal, else decimal."""
+        """C's rules, as HLSL's: 0x.. hexadecimal, a leading 0 octal, else decimal; a value
+        over 64 bits is an error (before converting: Python refuses over 4300 digits)."""
         digits = text.rstrip("uUlL")
+        base = 10
         if digits[:2].lower() == "0x":
-            return int(digits, 16)
-        if len(digits) > 1 and digits.startswith("0"):
+            digits, base = digits[2:], 16
+        elif len(digits) > 1 and digits.startswith("0"):
             if not all(c in "01234567" for c in digits):
                 message = f"invalid octal literal {text!r} (a leading 0 means octal)"
                 raise FxError.at(Code.SYNTAX, message, self._span(meta))
-            return int(digits, 8)
-        return int(digits)
+            base = 8
+        significant = digits.lstrip("0")
+        value = int(significant, base) if 0 < len(significant) <= _MAX_INT_DIGITS else 0
+        if len(significant) > _MAX_INT_DIGITS or value > _MAX_INT_LITERAL:
+            message = f"integer literal {_shown(text)} is too large: it needs more than 64 bits"
+            raise FxError.at(Code.SYNTAX, message, self._span(meta))
+        return value
 
     def float_literal(self, meta: Any, items: list[Any]) -> ast.Literal:
+        """A float, half or (suffix l) double literal; one its type cannot hold (it would be
+        infinite) is an error, not an infinity."""
         text = str(items[0])
-        return ast.Literal(float(text.rstrip("fFhHlL")), "float", text, span=self._span(meta))
+        value = float(text.rstrip("fFhHlL"))  # Python has no digit limit on floats
+        double = text[-1:] in ("l", "L")
+        if abs(value) >= (math.inf if double else _FLOAT_OVERFLOW):
+            largest = "1.8e308 for a double" if double else "3.4e38 for a float"
+            message = f"floating-point literal {_shown(text)} is out of range (largest {largest})"
+            raise FxError.at(Code.SYNTAX, message, self._span(meta))
+        return ast.Literal(value, "float", text, span=self._span(meta))
 
     def bool_literal(self, meta: Any, items: list[Any]) -> ast.Literal:
         text = str(items[0])
