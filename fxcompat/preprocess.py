@@ -4,10 +4,12 @@ This module owns the lines, files and directives of effect text before parsing: 
 splicing, comment removal, `#include` (where it looks is `fxcompat.includes`'s), `#define`/
 `#undef`, the conditionals `#if`/`#ifdef`/`#ifndef`/`#elif`/`#else`/`#endif` (evaluated by
 `fxcompat.ppexpr`), `#error`, `#line`, `#pragma`, the predefined macros, and the bounds that
-keep hostile input from hanging it (include depth, conditional depth, output size). Tokens and
-macro expansion, object-like and function-like, live in `fxcompat.ppmacros`, with their own
-bounds (expansion size, nesting of calls in arguments). It writes one output line per input
-line, so later stages map any position back through the `LineMap`.
+keep hostile input from hanging it (include depth, the number and size of the files included
+in all, conditional depth, output size). Tokens and macro expansion, object-like and
+function-like, live in `fxcompat.ppmacros`, with their own bounds (expansion size, nesting of
+calls in arguments). It writes one output line per input line, so later stages map any
+position back through the `LineMap`. Lines end at LF, CR LF or a lone CR, as fxc reads them
+(`fxcompat.source.split_lines`), and a backslash before any of them splices.
 
 Choices worth knowing:
 
@@ -64,6 +66,11 @@ __all__ = ["PREDEFINED", "Preprocessed", "files_read", "preprocess"]
 PREDEFINED: Mapping[str, str] = {"FXCOMPAT": "1", "OPENGL": "1", "GLSL": "1", "MGFX": "1"}
 
 MAX_INCLUDE_DEPTH = 32
+# Work across all includes: an unguarded header included ten times by a header included ten
+# times... multiplies without growing the output (empty headers write no lines), so the files
+# read are counted, each inclusion once, and so is their text.
+MAX_INCLUDES = 10_000
+MAX_INCLUDED_CHARS = 32 * 1024 * 1024
 MAX_IF_DEPTH = 256
 MAX_OUTPUT_CHARS = 16 * 1024 * 1024
 MAX_OUTPUT_LINES = 500_000
@@ -409,6 +416,8 @@ class _Run:
         self.lines: list[str] = []
         self.origins: list[LineOrigin] = []
         self.chars = 0
+        self.includes = 0  # files included so far, each inclusion counted
+        self.included_chars = 0  # and the characters of their text
         self.expander = Expander(self.macros)
         self.warnings: list[Diagnostic] = []
 
@@ -741,8 +750,24 @@ class _Run:
         if len(self.stack) > MAX_INCLUDE_DEPTH:
             message = f"includes are nested more than {MAX_INCLUDE_DEPTH} deep at {display!r}"
             raise d.where.error(message, col)
-        self._process(self._load(display, real, d.where, col), real)
+        source = self._load(display, real, d.where, col)
+        self._count_include(source, d, col)
+        self._process(source, real)
         return None
+
+    def _count_include(self, source: SourceFile, d: _Directive, col: int) -> None:
+        """Count one more inclusion of `source` against the budgets of the whole run."""
+        self.includes += 1
+        self.included_chars += len(source.text)
+        if self.includes > MAX_INCLUDES:
+            message = f"more than {MAX_INCLUDES} files are included in all (each inclusion "
+        elif self.included_chars > MAX_INCLUDED_CHARS:
+            message = f"the included files hold more than {MAX_INCLUDED_CHARS} characters in all "
+            message += "(each inclusion "
+        else:
+            return
+        message += "counts); is a header without an include guard included over and over?"
+        raise d.where.error(message, col)
 
     def _include_name(self, d: _Directive) -> tuple[str, int]:
         spec = d.rest.strip()
