@@ -26,7 +26,9 @@ from fxcompat.typecheck.rules import constant_index
 from fxcompat.types import Type
 
 # Loops are unrolled per iteration in Python; one that runs longer than this is reported
-# (fxc itself refuses loops it cannot bound beyond 1024 iterations in SM3).
+# (fxc itself refuses loops it cannot bound beyond 1024 iterations in SM3). The bound is on
+# all the iterations one run of a stage makes, loops inside loops (and in called functions)
+# included: two nested loops of 60,000 would otherwise run 3.6 billion, each under the bound.
 MAX_ITERATIONS = 1 << 16
 
 
@@ -58,6 +60,7 @@ class StatementRunner:
     mask: Mask
     killed: Mask
     frame: Frame
+    iterations: int = 0  # loop iterations run so far by this stage, all loops together
 
     # ---- what the expression half provides
 
@@ -92,8 +95,17 @@ class StatementRunner:
         method(stmt)
 
     def _iterations(self, count: int, stmt: Any) -> int:
+        """Count one more iteration of the loop `stmt`, which has run `count` so far, against
+        the bound of one loop and of all loops of the stage together."""
         if count >= MAX_ITERATIONS:
             message = f"a loop ran more than {MAX_ITERATIONS} iterations in the reference renderer"
+            raise FxError.at(Code.UNSUPPORTED, message, stmt.span)
+        self.iterations += 1
+        if self.iterations > MAX_ITERATIONS:
+            message = (
+                f"the loops of this shader ran more than {MAX_ITERATIONS} iterations in all "
+                "(loops inside loops multiply) in the reference renderer"
+            )
             raise FxError.at(Code.UNSUPPORTED, message, stmt.span)
         return count + 1
 
