@@ -216,10 +216,18 @@ def parse_setting(item: str) -> Value:
     flat (a matrix row after row, HLSL rows = XNA's memory order; shaped by the parameter)."""
     import numpy as np
 
+    from fxcompat.data_bounds import FLOAT_MAX, out_of_range
     from fxcompat.scene_file import Value
 
     name, text = parse_pair(item)
     word = text.strip().lower()
     if word in ("true", "false"):
         return Value(name, np.array(1.0 if word == "true" else 0.0))
-    return Value(name, np.asarray(parse_numbers(text, f"--set {name}"), dtype=np.float64))
+    numbers = parse_numbers(text, f"--set {name}")
+    too_big = out_of_range(numbers)
+    if too_big is not None:  # a parameter is a 32-bit float: it would be infinite
+        message = (
+            f"--set {name}: {too_big!r} is out of range for a parameter (at most {FLOAT_MAX:.7g})"
+        )
+        raise FxError.at(Code.OPTION, message)
+    return Value(name, np.asarray(numbers, dtype=np.float64))

@@ -32,11 +32,12 @@ from fxcompat.content.processors import (
     model_parameter,
     suggest_parameter,
 )
+from fxcompat.data_bounds import FLOAT_MAX, check_text, describe_number, out_of_range
 from fxcompat.diagnostics import Code, FxError
 from fxcompat.effect import value_shape
 from fxcompat.includes import inside
 from fxcompat.runtime import CORNFLOWER_BLUE, EffectParameter, xna
-from fxcompat.source import SourceFile, Span
+from fxcompat.source import SourceFile, Span, split_lines
 from fxcompat.suggest import did_you_mean
 from fxcompat.toml_keys import Key, KeyLocator
 from fxcompat.types import Sampler, Texture, kind_of
@@ -198,6 +199,7 @@ def load_scene(path: str | PathLike[str]) -> Scene:
     """
     file = Path(path)
     source = _read_source(file, "scene")
+    check_text(source, "TOML", "scene")  # nesting and digits the parser would fail on
     try:
         data = tomllib.loads(source.text)
     except tomllib.TOMLDecodeError as exc:
@@ -219,7 +221,7 @@ def _read_source(file: Path, what: str) -> SourceFile:
 
 def _toml_error(source: SourceFile, message: str) -> FxError:
     """tomllib's "Reason (at line L, column C)" as a located error."""
-    lines = source.text.splitlines() or [""]
+    lines = split_lines(source.text) or [""]
     line, col = len(lines), len(lines[-1]) + 1  # "(at end of document)"
     match = _TOML_AT.search(message)
     if match:
@@ -401,6 +403,10 @@ class _SceneReader:
     def values(self, value: Any) -> tuple[Value, ...]:
         values = []
         for name, raw in self.mapping(value, ("parameters",)).items():
+            too_big = out_of_range(raw)
+            if too_big is not None:
+                message = f"[parameters] {name}: {_out_of_range(too_big)}"
+                raise self.error(("parameters", name), message)
             numbers = numeric_value(raw)
             if numbers is None:
                 hint = "; a texture's image goes in [textures]" if isinstance(raw, str) else ""
@@ -509,8 +515,10 @@ class _SceneReader:
         return value
 
     def number(self, value: Any, path: Key) -> float:
-        if isinstance(value, bool) or not isinstance(value, int | float) or not np.isfinite(value):
-            raise self.error(path, f"{_label(path)} must be a finite number, not {_show(value)}")
+        number = isinstance(value, int | float) and not isinstance(value, bool)
+        if not number or out_of_range(value) is not None:
+            message = f"{_label(path)} must be a finite number (at most {FLOAT_MAX:.3g}), "
+            raise self.error(path, f"{message}not {_show(value)}")
         return float(value)
 
     def numbers(self, value: Any, path: Key, count: int) -> tuple[float, ...]:
@@ -617,6 +625,8 @@ def numeric_value(value: object) -> npt.NDArray[np.float64] | None:
         array = np.array(value, dtype=np.float64)
     except ValueError:  # ragged rows
         return None
+    except OverflowError:  # an integer beyond any float
+        return None
     return array if np.isfinite(array).all() else None
 
 
@@ -636,6 +646,7 @@ def load_parameter_file(path: str | PathLike[str]) -> tuple[Value, ...]:
         FxError: if the file is unreadable, not JSON, not one object, or holds another value.
     """
     source = _read_source(Path(path), "parameter file")
+    check_text(source, "JSON", "parameter file")  # nesting and digits the parser would fail on
     try:
         data = json.loads(source.text)
     except json.JSONDecodeError as exc:
@@ -652,11 +663,21 @@ def load_parameter_file(path: str | PathLike[str]) -> tuple[Value, ...]:
     values = []
     for name, raw in data.items():
         span = _json_key_span(source, name)
+        too_big = out_of_range(raw)
+        if too_big is not None:
+            raise FxError.at(Code.OPTION, f"{name!r}: {_out_of_range(too_big)}", span)
         numbers = numeric_value(raw)
         if numbers is None:
             raise FxError.at(Code.OPTION, f"{name!r} must be {_VALUE_HELP}, not {_show(raw)}", span)
         values.append(Value(name, numbers, span))
     return tuple(values)
+
+
+def _out_of_range(number: int | float) -> str:
+    return (
+        f"{describe_number(number)} is out of range: an effect parameter is a 32-bit float, "
+        f"finite and at most {FLOAT_MAX:.7g} in magnitude"
+    )
 
 
 def _json_key_span(source: SourceFile, name: str) -> Span:
