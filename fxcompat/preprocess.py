@@ -4,10 +4,12 @@ This module owns the lines, files and directives of effect text before parsing: 
 splicing, comment removal, `#include` (where it looks is `fxcompat.includes`'s), `#define`/
 `#undef`, the conditionals `#if`/`#ifdef`/`#ifndef`/`#elif`/`#else`/`#endif` (evaluated by
 `fxcompat.ppexpr`), `#error`, `#line`, `#pragma`, the predefined macros, and the bounds that
-keep hostile input from hanging it (include depth, conditional depth, output size). Tokens and
-macro expansion, object-like and function-like, live in `fxcompat.ppmacros`, with their own
-bounds (expansion size, nesting of calls in arguments). It writes one output line per input
-line, so later stages map any position back through the `LineMap`.
+keep hostile input from hanging it (include depth, the number and size of the files included
+in all, conditional depth, output size). Tokens and macro expansion, object-like and
+function-like, live in `fxcompat.ppmacros`, with their own bounds (expansion size, nesting of
+calls in arguments). It writes one output line per input line, so later stages map any
+position back through the `LineMap`. Lines end at LF, CR LF or a lone CR, as fxc reads them
+(`fxcompat.source.split_lines`), and a backslash before any of them splices.
 
 Choices worth knowing:
 
@@ -57,13 +59,18 @@ from fxcompat.ppexpr import IfExpression as _Expr
 from fxcompat.ppexpr import Token as _Tok
 from fxcompat.ppexpr import Where as _Where
 from fxcompat.ppmacros import Expander, Macro, define_body, is_plain, parse_define, render, tokenize
-from fxcompat.source import LineMap, LineOrigin, SourceFile, Span
+from fxcompat.source import LineMap, LineOrigin, SourceFile, Span, split_lines
 
 __all__ = ["PREDEFINED", "Preprocessed", "files_read", "preprocess"]
 
 PREDEFINED: Mapping[str, str] = {"FXCOMPAT": "1", "OPENGL": "1", "GLSL": "1", "MGFX": "1"}
 
 MAX_INCLUDE_DEPTH = 32
+# Work across all includes: an unguarded header included ten times by a header included ten
+# times... multiplies without growing the output (empty headers write no lines), so the files
+# read are counted, each inclusion once, and so is their text.
+MAX_INCLUDES = 10_000
+MAX_INCLUDED_CHARS = 32 * 1024 * 1024
 MAX_IF_DEPTH = 256
 MAX_OUTPUT_CHARS = 16 * 1024 * 1024
 MAX_OUTPUT_LINES = 500_000
@@ -75,7 +82,8 @@ _NAME_RE = re.compile(r"[A-Za-z_][0-9A-Za-z_]*", re.ASCII)
 _NAME_CHARS = frozenset("0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz_")
 _WORD_CHARS = _NAME_CHARS | {"."}  # what a name or number before a macro's name may end with
 _FEW_MACROS = 32  # up to this many macros, lines are searched for all their names at once
-_CONTINUED_RE = re.compile(r"\\[ \t]*$", re.MULTILINE)  # a backslash ending a line
+# A backslash ending a line, before LF, CR LF, a lone CR or the end of the text.
+_CONTINUED_RE = re.compile(r"\\[ \t]*(?:\r|\n|\Z)")
 _CONDITIONALS = frozenset({"if", "ifdef", "ifndef", "elif", "else", "endif"})
 
 
@@ -181,8 +189,9 @@ class _Logical(NamedTuple):
 
 
 def _splice(text: str) -> list[_Logical]:
-    """Split `text` into lines as `SourceFile.line` does, joining backslash-newline pairs."""
-    physical = text.splitlines()
+    """Split `text` into lines as `SourceFile.line` does (at LF, CR LF and lone CR only),
+    joining backslash-newline pairs."""
+    physical = split_lines(text)
     if not _CONTINUED_RE.search(text):  # the common case, kept fast for big files
         new = tuple.__new__  # several times faster than the NamedTuple constructor
         return [new(_Logical, (number, 1, line)) for number, line in enumerate(physical, 1)]
@@ -260,7 +269,7 @@ def _initial_macros(defines: Mapping[str, str]) -> dict[str, Macro]:
         function_like = "(" in name  # -D 'F(a,b)=...'
         if not function_like and (not _NAME_RE.fullmatch(name) or name == "defined"):
             raise FxError.at(Code.OPTION, f"cannot define {name!r}: not a valid macro name")
-        if len(value.splitlines()) > 1:
+        if len(split_lines(value)) > 1:
             raise FxError.at(Code.OPTION, f"the value of macro {name!r} must be a single line")
         if function_like:
             macro = _function_like_define(name, value)
@@ -407,6 +416,8 @@ class _Run:
         self.lines: list[str] = []
         self.origins: list[LineOrigin] = []
         self.chars = 0
+        self.includes = 0  # files included so far, each inclusion counted
+        self.included_chars = 0  # and the characters of their text
         self.expander = Expander(self.macros)
         self.warnings: list[Diagnostic] = []
 
@@ -739,8 +750,24 @@ class _Run:
         if len(self.stack) > MAX_INCLUDE_DEPTH:
             message = f"includes are nested more than {MAX_INCLUDE_DEPTH} deep at {display!r}"
             raise d.where.error(message, col)
-        self._process(self._load(display, real, d.where, col), real)
+        source = self._load(display, real, d.where, col)
+        self._count_include(source, d, col)
+        self._process(source, real)
         return None
+
+    def _count_include(self, source: SourceFile, d: _Directive, col: int) -> None:
+        """Count one more inclusion of `source` against the budgets of the whole run."""
+        self.includes += 1
+        self.included_chars += len(source.text)
+        if self.includes > MAX_INCLUDES:
+            message = f"more than {MAX_INCLUDES} files are included in all (each inclusion "
+        elif self.included_chars > MAX_INCLUDED_CHARS:
+            message = f"the included files hold more than {MAX_INCLUDED_CHARS} characters in all "
+            message += "(each inclusion "
+        else:
+            return
+        message += "counts); is a header without an include guard included over and over?"
+        raise d.where.error(message, col)
 
     def _include_name(self, d: _Directive) -> tuple[str, int]:
         spec = d.rest.strip()
