@@ -40,13 +40,14 @@ from fxcompat.cache import Inputs, OutputCache, cache_key, effect_inputs, scene_
 from fxcompat.compiler import CompiledEffect, compile_effect
 from fxcompat.diagnostics import Code, Diagnostic, FxError, Severity, WarningPolicy
 from fxcompat.files import (
+    file_kind,
     remove_output,
     remove_temporaries,
     write_bytes_atomically,
     write_text_atomically,
     write_tree_atomically,
 )
-from fxcompat.includes import IncludeRoot, find_include_root
+from fxcompat.includes import IncludeRoot, find_include_root, inside
 from fxcompat.outputs import image_bytes, output_format, translation_files
 
 T = TypeVar("T")
@@ -498,18 +499,49 @@ def _crashed(task: Task) -> FileResult:
 
 def find_files(root: Path, suffix: str, skip: Path | None = None) -> list[str]:
     """The files under `root` whose name ends in `suffix` (any case), as sorted POSIX paths
-    relative to it; hidden files and folders and the folder `skip` (the output) are left out."""
+    relative to it; hidden files and folders and the folder `skip` (the output) are left out.
+
+    Only regular files are taken (a FIFO named `x.fx` would hang its reader), and a symbolic
+    link only when it leads to one inside `root`; linked folders are not walked into. What is
+    left out for those reasons is said once, in a note on stderr."""
     skipped = skip.resolve() if skip is not None else None
-    found = []
+    real_root = os.path.realpath(root)
+    found: list[str] = []
+    left_out: list[str] = []
     for parent, folders, names in os.walk(root):
         here = Path(parent)
+        for f in [f for f in folders if not f.startswith(".") and (here / f).is_symlink()]:
+            if not inside(os.path.realpath(here / f), real_root):
+                left_out.append(f"{(here / f).relative_to(root).as_posix()!r} (a link out of it)")
         folders[:] = [
             f for f in folders if not f.startswith(".") and (here / f).resolve() != skipped
         ]
         for name in names:
             if name.lower().endswith(suffix) and not name.startswith("."):
-                found.append((here / name).relative_to(root).as_posix())
+                relative = (here / name).relative_to(root).as_posix()
+                why = _not_walked(here / name, real_root)
+                if why is None:
+                    found.append(relative)
+                else:
+                    left_out.append(f"{relative!r} ({why})")
+    if left_out:
+        more = f" and {len(left_out) - 5} more" if len(left_out) > 5 else ""
+        print(
+            f"note: skipped under {str(root)!r}, as fxcompat reads only regular files inside "
+            f"the folder: {', '.join(sorted(left_out)[:5])}{more}",
+            file=sys.stderr,
+        )
     return sorted(found)
+
+
+def _not_walked(path: Path, real_root: str) -> str | None:
+    """Why a folder walk leaves out `path`, a name it found; None when it takes it."""
+    kind = file_kind(path)
+    if kind is None:
+        return "a link to nothing"
+    if path.is_symlink() and not inside(os.path.realpath(path), real_root):
+        return "a link out of it"
+    return None if kind == "a regular file" else kind
 
 
 # ---- a batch ----------------------------------------------------------------------------------

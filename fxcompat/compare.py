@@ -25,7 +25,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from fxcompat.diagnostics import Code, FxError
-from fxcompat.files import write_bytes_atomically
+from fxcompat.files import check_input, write_bytes_atomically
 
 F64 = NDArray[np.float64]
 U8 = NDArray[np.uint8]
@@ -35,6 +35,7 @@ DEFAULT_TOLERANCE = 2 / 255
 # The error the heat-map shows as white: a quarter of the range, 64 steps.
 DEFAULT_SCALE = 64 / 255
 IMAGE_SUFFIXES = (".png", ".npy")
+MAX_IMAGE_BYTES = (16384 * 16384 * 16) + (1 << 20)  # the largest render: 16384² RGBA32F .npy
 # Differences within this of the tolerance count as within it, so that 8-bit steps (k/255,
 # not exact in binary) compare as the integers they are.
 _SLACK = 1e-9
@@ -98,10 +99,13 @@ def load_image(path: str | PathLike[str]) -> F64:
             of another shape, or holds values that are not finite.
     """
     file, shown = Path(path), str(path)
-    if not file.exists():
-        raise FxError.at(Code.TEXTURE, f"cannot load image {shown!r}: no such file")
-    if not file.is_file():
-        raise FxError.at(Code.TEXTURE, f"cannot load image {shown!r}: it is not a file")
+    try:  # only a regular file; and `--diff` may then not replace it
+        check_input(file, MAX_IMAGE_BYTES, "an image")
+    except FileNotFoundError:
+        raise FxError.at(Code.TEXTURE, f"cannot load image {shown!r}: no such file") from None
+    except (OSError, ValueError) as exc:
+        reason = getattr(exc, "strerror", None) or str(exc)
+        raise FxError.at(Code.TEXTURE, f"cannot load image {shown!r}: {reason}") from None
     if file.suffix.lower() == ".npy":
         return _read_npy(file, shown)
     return _read_picture(file, shown)

@@ -238,7 +238,8 @@ class IncludeFinder:
             start, start_shown = area.real, area.shown
             rest = [] if below == os.curdir else list(PurePath(below).parts)
         walked = self._walk(start, start_shown, rest)
-        if walked is None or not os.path.isfile(walked[0]):
+        # Anything but a folder is found, and its reader says what it is (a FIFO, a device).
+        if walked is None or not os.path.exists(walked[0]) or os.path.isdir(walked[0]):
             return None
         real, spelt = walked
         # The name as written, with the names walked spelt as on disk (they end the path).

@@ -46,6 +46,7 @@ from functools import lru_cache
 from typing import NamedTuple
 
 from fxcompat.diagnostics import Code, Diagnostic, FxError
+from fxcompat.files import read_input
 from fxcompat.includes import (
     Found,
     IncludeFinder,
@@ -295,11 +296,9 @@ def _mentions(names: frozenset[str]) -> re.Pattern[str]:
 
 
 def _read_text(path: str) -> str:
-    """Read a source file as UTF-8 (BOM or not), else as Latin-1, which never fails."""
-    with open(path, "rb") as handle:
-        data = handle.read(MAX_FILE_BYTES + 1)
-    if len(data) > MAX_FILE_BYTES:
-        raise OSError(f"it is larger than {MAX_FILE_BYTES} bytes")
+    """Read a source file as UTF-8 (BOM or not), else as Latin-1, which never fails; only a
+    regular file of at most MAX_FILE_BYTES (`fxcompat.files.read_input`)."""
+    data = read_input(path, MAX_FILE_BYTES, "an effect or include file")
     try:
         return data.decode("utf-8-sig")
     except UnicodeDecodeError:

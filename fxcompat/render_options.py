@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from fxcompat.diagnostics import Code, FxError
+from fxcompat.files import file_kind
 from fxcompat.suggest import did_you_mean
 
 if TYPE_CHECKING:  # importing fxcompat.scene_file loads the runtime: only when rendering
@@ -134,8 +135,9 @@ def require_file(path: Path, what: str) -> Path:
     opened (a folder, or a name that is not there, with the closest name beside it)."""
     if path.is_file():
         return path
-    if path.is_dir():
-        raise FxError.at(Code.OPTION, f"the {what} {str(path)!r} is a folder, not a file")
+    kind = file_kind(path)
+    if kind is not None:  # a folder, a FIFO, a device: said as such, and never opened
+        raise FxError.at(Code.OPTION, f"the {what} {str(path)!r} is {kind}, not a regular file")
     folder = path.parent
     nearby = [p.name for p in folder.iterdir()] if folder.is_dir() else []
     where = "" if folder.is_dir() else f" (there is no folder {str(folder)!r} either)"

@@ -34,6 +34,7 @@ from fxcompat.content.processors import (
 )
 from fxcompat.diagnostics import Code, FxError
 from fxcompat.effect import value_shape
+from fxcompat.files import file_kind, read_input
 from fxcompat.includes import inside
 from fxcompat.runtime import CORNFLOWER_BLUE, EffectParameter, xna
 from fxcompat.source import SourceFile, Span
@@ -52,6 +53,8 @@ BUILTIN_MODELS = ("sphere", "torus", "quad", "grid", "particles")
 PRIMITIVES = ("triangles", "points", "point_sprites")
 FORMATS = ("png", "npy")
 MAX_SIDE = 16384
+MAX_SCENE_BYTES = 1 << 20  # a scene file; a course's are a few KiB
+MAX_PARAMETER_BYTES = 16 << 20  # a --params JSON file; room for large arrays of values
 DEFAULT_EYE: Vec3 = (0.0, 0.0, 3.0)
 # The effect of a scene that names none: XNA's DefaultEffect, fxcompat's own BasicEffect.
 BASIC_EFFECT = asset_path("effects", "BasicEffect.fx")
@@ -197,7 +200,7 @@ def load_scene(path: str | PathLike[str]) -> Scene:
             range, or a missing file, located in the scene file where it can be.
     """
     file = Path(path)
-    source = _read_source(file, "scene")
+    source = _read_source(file, "scene", MAX_SCENE_BYTES)
     try:
         data = tomllib.loads(source.text)
     except tomllib.TOMLDecodeError as exc:
@@ -205,15 +208,19 @@ def load_scene(path: str | PathLike[str]) -> Scene:
     return _SceneReader(source, file.parent).scene(data)
 
 
-def _read_source(file: Path, what: str) -> SourceFile:
+def _read_source(file: Path, what: str, limit: int) -> SourceFile:
+    """The text of a scene or parameter file: only a regular file of at most `limit` bytes,
+    never waiting on a FIFO (`fxcompat.files.read_input`), and UTF-8."""
     try:
-        return SourceFile(str(file), file.read_text(encoding="utf-8"))
+        data = read_input(file, limit, f"a {what}" if what.endswith("file") else f"a {what} file")
+        text = data.decode("utf-8").replace("\r\n", "\n").replace("\r", "\n")  # as read_text
+        return SourceFile(str(file), text)
     except FileNotFoundError:
         reason = "no such file"
     except UnicodeDecodeError:
         reason = "it is not UTF-8 text"
-    except OSError as exc:
-        reason = exc.strerror or type(exc).__name__
+    except (OSError, ValueError) as exc:  # ValueError: a NUL in the path
+        reason = getattr(exc, "strerror", None) or str(exc)
     raise FxError.at(Code.OPTION, f"cannot read {what} {str(file)!r}: {reason}")
 
 
@@ -492,7 +499,10 @@ class _SceneReader:
 
     def file(self, value: Any, path: Key, code: Code) -> Path:
         file = self.base / self.string(value, path)
-        if not file.is_file():
+        kind = file_kind(file)
+        if kind not in (None, "a regular file"):
+            raise self.error(path, f"{_label(path)}: {str(file)!r} is {kind}, not a file", code)
+        if kind is None:
             relative = "" if file.is_absolute() else " (relative to the scene's directory)"
             raise self.error(path, f"{_label(path)}: no such file {str(file)!r}{relative}", code)
         return file
@@ -635,7 +645,7 @@ def load_parameter_file(path: str | PathLike[str]) -> tuple[Value, ...]:
     Raises:
         FxError: if the file is unreadable, not JSON, not one object, or holds another value.
     """
-    source = _read_source(Path(path), "parameter file")
+    source = _read_source(Path(path), "parameter file", MAX_PARAMETER_BYTES)
     try:
         data = json.loads(source.text)
     except json.JSONDecodeError as exc:

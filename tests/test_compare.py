@@ -249,7 +249,7 @@ def test_missing_unreadable_and_folder_paths_are_errors_naming_them(tmp_path: Pa
     (tmp_path / "broken.npy").write_bytes(b"not an array")
     cases = {
         tmp_path / "missing.png": "no such file",
-        tmp_path: "it is not a file",
+        tmp_path: "it is a folder, not a regular file",
         tmp_path / "broken.png": "cannot load image",
         tmp_path / "broken.npy": "cannot load image",
     }

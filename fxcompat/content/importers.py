@@ -20,6 +20,9 @@ from numpy.typing import NDArray
 from fxcompat.content.mesh import MeshData, MeshPart, concatenate_parts, require_finite
 from fxcompat.content.xfile import load_x
 from fxcompat.diagnostics import Code, FxError
+from fxcompat.files import check_input
+
+MAX_MODEL_BYTES = 256 << 20  # a model file (OBJ, glTF/GLB, PLY, ...); .x files have their own
 
 __all__ = ["load_model"]
 
@@ -60,8 +63,13 @@ def load_model(path: str | PathLike[str]) -> MeshData:
     """
     file = Path(path)
     shown = str(path)
-    if not file.is_file():
-        raise FxError.at(Code.CONTENT, f"cannot load model {shown!r}: no such file")
+    try:  # trimesh opens the file itself: only a regular file, before it does
+        check_input(file, MAX_MODEL_BYTES, "a model file")
+    except FileNotFoundError:
+        raise FxError.at(Code.CONTENT, f"cannot load model {shown!r}: no such file") from None
+    except (OSError, ValueError) as exc:
+        reason = getattr(exc, "strerror", None) or str(exc)
+        raise FxError.at(Code.CONTENT, f"cannot load model {shown!r}: {reason}") from None
     if file.suffix.lower() == ".x":
         return load_x(path).mesh
     parts = _load_parts(file, shown)

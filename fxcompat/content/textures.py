@@ -20,11 +20,13 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from fxcompat.diagnostics import Code, FxError
+from fxcompat.files import check_input
 
 U8 = NDArray[np.uint8]
 F64 = NDArray[np.float64]
 
 GREEN_CONVENTIONS = ("directx", "opengl")
+MAX_TEXTURE_BYTES = 256 << 20  # the bytes of an image file read as a texture
 
 
 # A texture's dimension, as HLSL spells it (texture1D ... textureCUBE), and the axes of one of
@@ -219,8 +221,13 @@ def load_image(path: str | PathLike[str]) -> U8:
     """
     file = Path(path)
     shown = str(path)
-    if not file.is_file():
-        raise FxError.at(Code.TEXTURE, f"cannot load texture {shown!r}: no such file")
+    try:  # Pillow opens the file itself: only a regular file, before it does
+        check_input(file, MAX_TEXTURE_BYTES, "a texture file")
+    except FileNotFoundError:
+        raise FxError.at(Code.TEXTURE, f"cannot load texture {shown!r}: no such file") from None
+    except (OSError, ValueError) as exc:
+        reason = getattr(exc, "strerror", None) or str(exc)
+        raise FxError.at(Code.TEXTURE, f"cannot load texture {shown!r}: {reason}") from None
     return _read_rgba(file, shown)
 
 

@@ -26,6 +26,7 @@ from numpy.typing import NDArray
 from fxcompat.content.mesh import MeshData, MeshPart, concatenate_parts, require_finite
 from fxcompat.content.xdecl import read_decl_data
 from fxcompat.content.xtext import (
+    MAX_X_BYTES,
     DataReader,
     Polygons,
     XObject,
@@ -37,6 +38,7 @@ from fxcompat.content.xtext import (
     span_at,
 )
 from fxcompat.diagnostics import Code, Diagnostic, FxError, warning
+from fxcompat.files import read_input
 from fxcompat.source import SourceFile
 
 F64 = NDArray[np.float64]
@@ -85,7 +87,7 @@ def load_x(path: str | PathLike[str]) -> XModel:
     file, shown = Path(path), str(path)
     try:
         check_size(shown, file.stat().st_size)
-        data = file.read_bytes()
+        data = read_input(file, MAX_X_BYTES, "a .x model file")
     except OSError as exc:
         reason = exc.strerror or type(exc).__name__
         raise FxError.at(Code.CONTENT, f"cannot load model {shown!r}: {reason}") from exc
