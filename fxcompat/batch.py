@@ -41,6 +41,7 @@ from fxcompat.compiler import CompiledEffect, compile_effect
 from fxcompat.diagnostics import Code, Diagnostic, FxError, Severity, WarningPolicy
 from fxcompat.files import (
     file_kind,
+    guarding_inputs,
     remove_output,
     remove_temporaries,
     write_bytes_atomically,
@@ -142,8 +143,10 @@ def prepare(task: Task) -> Task | FileResult:
 
 
 def run_task(task: Task) -> FileResult:
-    """In a worker: translate or render a prepared task, write its outputs and cache entry."""
-    return _timed(_RUN[task.command], task)
+    """In a worker: translate or render a prepared task, write its outputs and cache entry;
+    no output replaces a file the task read (`guarding_inputs`)."""
+    with guarding_inputs():
+        return _timed(_RUN[task.command], task)
 
 
 def _timed(step: Callable[[Task], T], task: Task) -> T | FileResult:

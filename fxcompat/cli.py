@@ -102,8 +102,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = _parser()
     args = parser.parse_args(argv)
     handler: Callable[[argparse.Namespace], int] = args.handler
+    from fxcompat.files import guarding_inputs
+
     try:
-        return handler(args)
+        with guarding_inputs():  # no output replaces a file the command read
+            return handler(args)
     except FxError as exc:
         print(str(exc), file=sys.stderr)
         return 1
@@ -527,8 +530,7 @@ def _compile(args: argparse.Namespace, reporter: Reporter) -> CompiledEffect:
 
 
 def run_translate(args: argparse.Namespace) -> int:
-    from fxcompat.files import write_text_atomically
-    from fxcompat.outputs import translation_files
+    from fxcompat.outputs import translation_files, write_translation
 
     reporter = Reporter.of(args)
     require_input(args.effect, "effect")
@@ -545,10 +547,8 @@ def run_translate(args: argparse.Namespace) -> int:
         for name, text in files.items():
             print(f"// ===== {name}\n{text}")
         return 0
-    args.output.mkdir(parents=True, exist_ok=True)
-    for name, text in files.items():
-        write_text_atomically(args.output / name, text)
-        reporter.say(str(args.output / name))
+    for path in write_translation(args.output, files):
+        reporter.say(str(path))
     return 0
 
 
@@ -643,7 +643,7 @@ def run_examples(args: argparse.Namespace) -> int:
 
 
 def run_render(args: argparse.Namespace) -> int:
-    from fxcompat.outputs import output_format, write_image
+    from fxcompat.outputs import check_image_output, output_format, write_image
     from fxcompat.scene import compile_scene, draw_compiled
 
     reporter = Reporter.of(args)
@@ -656,6 +656,7 @@ def run_render(args: argparse.Namespace) -> int:
             _no_output_options(args)
             return _run_folder("render", args, reporter)
     _folder_only(args)
+    check_image_output(args.output)  # a folder or a block device: said before the work
     timings: dict[str, float] = {}
     start = time.perf_counter()
     scene = _scene(args)

@@ -1,13 +1,17 @@
 """What fxcompat writes for an effect or a scene: a translation's files (`translation_files`)
 and a rendered image (`write_image`), shared by the single-file commands and `fxcompat.batch`.
 
-Every file is written whole or not at all (`fxcompat.files`).
+Every file is written whole or not at all, and never over one of the run's inputs, a folder
+or a special file (`fxcompat.files`); an image named on the command line may be a device or a
+FIFO (`-o /dev/stdout`), written as a stream. What cannot be written is an E0300 error.
 """
 
 from __future__ import annotations
 
 import io
 import json
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -15,7 +19,13 @@ import numpy as np
 import numpy.typing as npt
 
 from fxcompat.compiler import CompiledEffect
-from fxcompat.files import write_bytes_atomically
+from fxcompat.diagnostics import Code, FxError
+from fxcompat.files import (
+    check_output,
+    check_output_folder,
+    write_bytes_atomically,
+    write_output,
+)
 from fxcompat.glsl import PassGLSL
 from fxcompat.glsl.interface import POINT_CLIP_UNIFORM, POINT_SPRITE_UNIFORM
 
@@ -81,17 +91,53 @@ def image_bytes(image: npt.NDArray[Any], fmt: str) -> bytes:
     return buffer.getvalue()
 
 
+def check_image_output(path: Path) -> None:
+    """Before any work: FxError (E0300) if an image cannot go to `path` (a folder is there, a
+    block device, a link; see `fxcompat.files.check_output`). The inputs are checked again when
+    the image is written, once the run has read them all."""
+    check_output(path, streams=True)
+
+
 def write_image(path: Path, image: npt.NDArray[Any], fmt: str) -> None:
-    """Write an (h, w, 4) image atomically: uint8 as PNG, or any dtype as a .npy array."""
-    _write(path, image_bytes(image, fmt))
+    """Write an (h, w, 4) image: uint8 as PNG, or any dtype as a .npy array; atomically, or
+    as a stream to a device or a FIFO."""
+    with _writing(path):
+        _make_parent(path)
+        write_output(path, image_bytes(image, fmt))
 
 
 def write_png(path: Path, image: npt.NDArray[np.uint8]) -> None:
     """Write an (h, w, 4) uint8 image as PNG, atomically."""
-    _write(path, image_bytes(image, "png"))
+    with _writing(path):
+        _make_parent(path)
+        write_bytes_atomically(path, image_bytes(image, "png"))
 
 
-def _write(path: Path, data: bytes) -> None:
+def write_translation(folder: Path, files: dict[str, str]) -> list[Path]:
+    """Write `translation_files` into `folder` (made if missing), each file atomically; every
+    destination is checked before the first is written, so a refusal writes nothing."""
+    paths = [folder / name for name in files]
+    with _writing(folder):
+        check_output_folder(folder)
+        for path in paths:
+            check_output(path)
+        folder.mkdir(parents=True, exist_ok=True)
+    for path, text in zip(paths, files.values(), strict=True):
+        with _writing(path):
+            write_bytes_atomically(path, text.encode("utf-8"))
+    return paths
+
+
+def _make_parent(path: Path) -> None:
     if path.parent and not path.parent.exists():
         path.parent.mkdir(parents=True, exist_ok=True)
-    write_bytes_atomically(path, data)
+
+
+@contextmanager
+def _writing(path: Path) -> Iterator[None]:
+    """An OSError while writing `path` (no permission, a full disk) as an E0300 error."""
+    try:
+        yield
+    except OSError as exc:
+        reason = exc.strerror or type(exc).__name__
+        raise FxError.at(Code.OPTION, f"cannot write {str(path)!r}: {reason}") from None
