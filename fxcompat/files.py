@@ -43,8 +43,8 @@ _CHUNK = 1 << 20
 
 class InputFileError(OSError):
     """An input fxcompat will not read: not a regular file, or over its kind's byte limit.
-    `strerror` says which as a phrase ("it is a FIFO, not a regular file"),
-    as the readers' messages quote an OSError's."""
+    `strerror` says which as a phrase ("it is a FIFO, not a regular file"), as the readers'
+    messages quote an OSError's."""
 
     def __init__(self, reason: str, path: str | PathLike[str], code: int = errno.EINVAL):
         super().__init__(code, reason, str(path))
@@ -79,14 +79,16 @@ def guarding_inputs() -> Iterator[None]:
 def read_input(path: str | PathLike[str], limit: int, what: str) -> bytes:
     """The bytes of the regular file at `path` (links followed), at most `limit` of them.
 
-    `what` names the kind of file in the message ("a scene file"). Opened with O_NONBLOCK,
-    so a FIFO is refused at once rather than waiting for a writer; the size is checked
-    before reading and again while reading (a file that grows, a /proc file of size 0).
+    `what` names the kind of file in the message ("a scene file"). Checked before it is
+    opened (opening a device can do something: /dev/watchdog), opened with O_NONBLOCK (a
+    FIFO put there meanwhile is refused at once rather than waiting for a writer) and checked
+    again; its size is checked before reading and while reading (a file that grows).
 
     Raises:
         InputFileError: a folder, FIFO, device or socket, or a file over `limit` bytes.
         OSError: the file cannot be opened (missing, no permission, ...).
     """
+    _require_regular(os.stat(path), path, limit, what)
     handle = os.open(path, _OPEN_FLAGS)
     try:
         info = os.fstat(handle)

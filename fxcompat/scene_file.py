@@ -26,16 +26,19 @@ import numpy as np
 import numpy.typing as npt
 
 from fxcompat.assets import asset_path
+from fxcompat.content.importers import MAX_MODEL_BYTES
 from fxcompat.content.processors import (
     MODEL_PROCESSOR_PARAMETERS,
     ModelProcessorOptions,
     model_parameter,
     suggest_parameter,
 )
+from fxcompat.content.textures import MAX_TEXTURE_BYTES
 from fxcompat.diagnostics import Code, FxError
 from fxcompat.effect import value_shape
-from fxcompat.files import file_kind, read_input
+from fxcompat.files import InputFileError, check_input, read_input
 from fxcompat.includes import inside
+from fxcompat.preprocess import MAX_FILE_BYTES
 from fxcompat.runtime import CORNFLOWER_BLUE, EffectParameter, xna
 from fxcompat.source import SourceFile, Span
 from fxcompat.suggest import did_you_mean
@@ -55,6 +58,12 @@ FORMATS = ("png", "npy")
 MAX_SIDE = 16384
 MAX_SCENE_BYTES = 1 << 20  # a scene file; a course's are a few KiB
 MAX_PARAMETER_BYTES = 16 << 20  # a --params JSON file; room for large arrays of values
+# What a scene may name, by the code of its error: the readers' byte limits, checked up front.
+_FILE_LIMITS = {
+    Code.INCLUDE_NOT_FOUND: (MAX_FILE_BYTES, "an effect or include file"),
+    Code.CONTENT: (MAX_MODEL_BYTES, "a model file"),
+    Code.TEXTURE: (MAX_TEXTURE_BYTES, "a texture file"),
+}
 DEFAULT_EYE: Vec3 = (0.0, 0.0, 3.0)
 # The effect of a scene that names none: XNA's DefaultEffect, fxcompat's own BasicEffect.
 BASIC_EFFECT = asset_path("effects", "BasicEffect.fx")
@@ -499,12 +508,16 @@ class _SceneReader:
 
     def file(self, value: Any, path: Key, code: Code) -> Path:
         file = self.base / self.string(value, path)
-        kind = file_kind(file)
-        if kind not in (None, "a regular file"):
-            raise self.error(path, f"{_label(path)}: {str(file)!r} is {kind}, not a file", code)
-        if kind is None:
+        limit, what = _FILE_LIMITS[code]
+        try:  # a FIFO or /dev/zero named here would hang or flood whatever reads it later
+            check_input(file, limit, what)
+        except InputFileError as exc:
+            message = f"{_label(path)}: cannot read {str(file)!r}: {exc.strerror}"
+            raise self.error(path, message, code) from None
+        except (OSError, ValueError):  # not there (or unreachable, or a NUL in the name)
             relative = "" if file.is_absolute() else " (relative to the scene's directory)"
-            raise self.error(path, f"{_label(path)}: no such file {str(file)!r}{relative}", code)
+            message = f"{_label(path)}: no such file {str(file)!r}{relative}"
+            raise self.error(path, message, code) from None
         return file
 
     def choice(self, value: Any, path: Key, choices: Sequence[str]) -> str:

@@ -20,7 +20,7 @@ from numpy.typing import NDArray
 from fxcompat.content.mesh import MeshData, MeshPart, concatenate_parts, require_finite
 from fxcompat.content.xfile import load_x
 from fxcompat.diagnostics import Code, FxError
-from fxcompat.files import check_input
+from fxcompat.files import InputFileError, check_input
 
 MAX_MODEL_BYTES = 256 << 20  # a model file (OBJ, glTF/GLB, PLY, ...); .x files have their own
 
@@ -87,7 +87,8 @@ def _load_parts(file: Path, shown: str) -> list[MeshPart]:
     import trimesh  # imported here: only model loading needs it, and it is slow to import
 
     try:
-        scene = trimesh.load_scene(str(file), process=False, maintain_order=True)
+        resolver = _checked_resolver(file)  # an OBJ's .mtl, a glTF's buffers: read as inputs
+        scene = trimesh.load_scene(str(file), process=False, maintain_order=True, resolver=resolver)
         parts = []
         for node in scene.graph.nodes_geometry:
             transform, geometry_name = scene.graph[node]
@@ -98,6 +99,26 @@ def _load_parts(file: Path, shown: str) -> list[MeshPart]:
         reason = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
         raise FxError.at(Code.CONTENT, f"cannot load model {shown!r}: {reason}") from exc
     return parts
+
+
+def _checked_resolver(file: Path) -> Any:
+    """trimesh's resolver for the files a model names beside it (an OBJ's `mtllib`, its
+    textures, a glTF's buffers), which takes each only as fxcompat takes an input: a regular
+    file of at most MAX_MODEL_BYTES (a FIFO named `m.mtl` would hang the loader)."""
+    from trimesh.resolvers import FilePathResolver
+
+    class CheckedResolver(FilePathResolver):
+        def absolute(self, name: str) -> Path:
+            path: Path = super().absolute(name)
+            if path.exists():
+                try:
+                    check_input(path, MAX_MODEL_BYTES, "a file a model names")
+                except InputFileError as exc:
+                    reason = f"{name.strip()!r}, which it names: {exc.strerror}"
+                    raise InputFileError(reason, path) from None
+            return path
+
+    return CheckedResolver(str(file))
 
 
 def _part_from_trimesh(geometry: Any, transform: NDArray[np.float64]) -> MeshPart:

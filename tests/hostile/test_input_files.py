@@ -86,7 +86,32 @@ def test_a_fifo_named_by_a_scene_is_refused_at_its_key(lab: Path) -> None:
     (lab / "t.toml").write_text(SCENE + '[textures]\nT = "x.png"\n', encoding="utf-8")
     run = run_fxcompat(["render", "t.toml", "-o", "o.png"], lab)
     handled(run)
-    assert "t.toml(7,1): error E0101: [textures] T: 'x.png' is a FIFO, not a file" in run.stderr
+    assert f"t.toml(7,1): error E0101: [textures] T: cannot read 'x.png': {NOT_REGULAR}" in (
+        run.stderr
+    )
+
+
+def test_an_oversized_model_named_by_a_scene_is_refused_at_its_key(lab: Path) -> None:
+    with (lab / "big.obj").open("wb") as file:
+        file.truncate(300 << 20)
+    (lab / "m.toml").write_text(SCENE.replace('"quad"', '"big.obj"'), encoding="utf-8")
+    run = run_fxcompat(["render", "m.toml", "-o", "o.png"], lab)
+    handled(run)
+    assert (
+        "m.toml(5,1): error E0100: [[model]] #1 path: cannot read 'big.obj': it is 300 MiB, larger "
+        "than 268435456 bytes (256 MiB), the most fxcompat reads of a model file"
+    ) in run.stderr, run.stderr
+
+
+def test_a_fifo_a_model_names_is_not_waited_on(lab: Path) -> None:
+    # An OBJ's mtllib is read by trimesh through fxcompat's checks: it skips the material.
+    (lab / "m.mtl").unlink(missing_ok=True)
+    os.mkfifo(lab / "m.mtl")
+    obj = "mtllib m.mtl\nv -1 -1 0\nv 1 -1 0\nv 0 1 0\nusemtl red\nf 1 2 3\n"
+    (lab / "t.obj").write_text(obj, encoding="utf-8")
+    run = run_fxcompat(["render", "a.fx", "--model", "t.obj", *SMALL, "-o", "o.png"], lab)
+    handled(run, ok=(0,))
+    assert (lab / "o.png").is_file()
 
 
 @pytest.mark.parametrize(
