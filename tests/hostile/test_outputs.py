@@ -189,3 +189,23 @@ def test_compare_never_writes_its_heat_map_over_an_image_it_compares(lab: Path) 
     run = run_fxcompat(["compare", "tex.png", "tex.png", "--diff", "tex.png"], lab)
     refused(run, "tex.png", "it is an input of this run (an image, 'tex.png')", status=2)
     unchanged(before, lab, allow_new=False)
+
+
+def test_a_batch_worker_never_writes_over_a_file_its_scene_reads(lab: Path) -> None:
+    # Two scenes, two workers: each worker remembers what its task read. Scene s.toml's
+    # texture is OUT/s.png itself, which its render would replace.
+    scenes = lab / "scenes"
+    (scenes / "out").mkdir(parents=True)
+    for name in ("tex.fx", "tex.png"):
+        (scenes / name).write_bytes((lab / name).read_bytes())
+    (scenes / "out" / "s.png").write_bytes((lab / "tex.png").read_bytes())
+    scene = (lab / "s.toml").read_text(encoding="utf-8")
+    (scenes / "s.toml").write_text(scene.replace('"tex.png"', '"out/s.png"'), encoding="utf-8")
+    (scenes / "t.toml").write_text(scene, encoding="utf-8")
+    before = digests(lab)
+    run = run_fxcompat(["render", "scenes", "-o", "scenes/out", "--jobs", "2", "-q"], lab)
+    handled(run)
+    # (the progress line shows paths under the folder given)
+    assert "cannot write 'out/s.png': it is an input of this run (a texture file," in run.stdout
+    assert (scenes / "out" / "t.png").is_file()
+    unchanged(before, lab)
