@@ -21,6 +21,7 @@ technique T { pass P0 { VertexShader = compile vs_2_0 VS(); PixelShader = compil
 SCENE = 'effect = "a.fx"\n[output]\nsize = [8, 8]\n[[model]]\npath = "quad"\n'
 SMALL = ["--size", "8x8", "-q"]
 NOT_REGULAR = "it is a FIFO, not a regular file"
+pytestmark = pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="FIFOs are POSIX's")
 
 
 @pytest.fixture()
@@ -232,3 +233,55 @@ def test_a_link_inside_the_folder_is_taken(lab: Path) -> None:
     run = run_fxcompat(["check", "labs", "-q"], lab)
     handled(run, ok=(0,))
     assert "note: skipped" not in run.stderr
+
+
+# ---- the one reader and the writers' checks, in this process -----------------------------------
+
+
+def test_the_reader_takes_up_to_its_limit_and_not_a_byte_more(tmp_path: Path) -> None:
+    from fxcompat.files import InputFileError, read_input
+
+    (tmp_path / "ten").write_bytes(b"0123456789")
+    assert read_input(tmp_path / "ten", 10, "a test file") == b"0123456789"
+    with pytest.raises(InputFileError, match=r"it is 10 bytes, larger than 9 bytes \(9 bytes\)"):
+        read_input(tmp_path / "ten", 9, "a test file")
+    with pytest.raises(InputFileError, match="it is a folder, not a regular file"):
+        read_input(tmp_path, 10, "a test file")
+    with pytest.raises(FileNotFoundError):
+        read_input(tmp_path / "missing", 10, "a test file")
+
+
+def test_a_file_read_in_a_guard_is_never_replaced(tmp_path: Path) -> None:
+    from fxcompat.diagnostics import FxError
+    from fxcompat.files import guarding_inputs, read_input, write_bytes_atomically
+
+    (tmp_path / "in.fx").write_bytes(b"kept")
+    with guarding_inputs():
+        read_input(tmp_path / "in.fx", 100, "an effect or include file")
+        with guarding_inputs():  # nested: the same guard
+            with pytest.raises(FxError, match="it is an input of this run"):
+                write_bytes_atomically(tmp_path / "in.fx", b"lost")
+        write_bytes_atomically(tmp_path / "other.png", b"new")
+    assert (tmp_path / "in.fx").read_bytes() == b"kept"
+    write_bytes_atomically(tmp_path / "in.fx", b"outside a guard, a file like any other")
+
+
+def test_a_socket_or_a_block_device_is_never_an_output(tmp_path: Path) -> None:
+    import socket
+    import stat
+
+    from fxcompat.diagnostics import FxError
+    from fxcompat.files import write_output
+
+    server = socket.socket(socket.AF_UNIX)
+    try:
+        server.bind(str(tmp_path / "s.png"))
+        with pytest.raises(FxError, match="it is a socket; fxcompat writes regular files"):
+            write_output(tmp_path / "s.png", b"png")
+    finally:
+        server.close()
+    if os.geteuid() == 0:  # a node of our own; the numbers are those of a loop device
+        os.mknod(tmp_path / "disk.png", 0o600 | stat.S_IFBLK, os.makedev(7, 0))
+        with pytest.raises(FxError, match="it is a block device; fxcompat writes regular"):
+            write_output(tmp_path / "disk.png", b"png")
+        assert stat.S_ISBLK((tmp_path / "disk.png").lstat().st_mode)

@@ -29,6 +29,7 @@ technique T { pass P0 { VertexShader = compile vs_2_0 VS(); PixelShader = compil
 INCLUDING = '#include "common.fxh"\n' + FLAT.replace("float4 Color = float4(1, 0, 0, 1);\n", "")
 TRIANGLE = "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n"
 SMALL = ["--size", "8x8", "-q"]
+pytestmark = pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="FIFOs and devices are POSIX's")
 
 
 @pytest.fixture()
