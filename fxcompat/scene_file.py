@@ -26,16 +26,20 @@ import numpy as np
 import numpy.typing as npt
 
 from fxcompat.assets import asset_path
+from fxcompat.content.importers import MAX_MODEL_BYTES
 from fxcompat.content.processors import (
     MODEL_PROCESSOR_PARAMETERS,
     ModelProcessorOptions,
     model_parameter,
     suggest_parameter,
 )
+from fxcompat.content.textures import MAX_TEXTURE_BYTES
 from fxcompat.data_bounds import FLOAT_MAX, check_text, describe_number, out_of_range
 from fxcompat.diagnostics import Code, FxError
 from fxcompat.effect import value_shape
+from fxcompat.files import InputFileError, check_input, read_input
 from fxcompat.includes import inside
+from fxcompat.preprocess import MAX_FILE_BYTES
 from fxcompat.runtime import CORNFLOWER_BLUE, EffectParameter, xna
 from fxcompat.source import SourceFile, Span, split_lines
 from fxcompat.suggest import did_you_mean
@@ -53,6 +57,14 @@ BUILTIN_MODELS = ("sphere", "torus", "quad", "grid", "particles")
 PRIMITIVES = ("triangles", "points", "point_sprites")
 FORMATS = ("png", "npy")
 MAX_SIDE = 16384
+MAX_SCENE_BYTES = 1 << 20  # a scene file; a course's are a few KiB
+MAX_PARAMETER_BYTES = 16 << 20  # a --params JSON file; room for large arrays of values
+# What a scene may name, by the code of its error: the readers' byte limits, checked up front.
+_FILE_LIMITS = {
+    Code.INCLUDE_NOT_FOUND: (MAX_FILE_BYTES, "an effect or include file"),
+    Code.CONTENT: (MAX_MODEL_BYTES, "a model file"),
+    Code.TEXTURE: (MAX_TEXTURE_BYTES, "a texture file"),
+}
 DEFAULT_EYE: Vec3 = (0.0, 0.0, 3.0)
 # The effect of a scene that names none: XNA's DefaultEffect, fxcompat's own BasicEffect.
 BASIC_EFFECT = asset_path("effects", "BasicEffect.fx")
@@ -198,7 +210,7 @@ def load_scene(path: str | PathLike[str]) -> Scene:
             range, or a missing file, located in the scene file where it can be.
     """
     file = Path(path)
-    source = _read_source(file, "scene")
+    source = _read_source(file, "scene", MAX_SCENE_BYTES)
     check_text(source, "TOML", "scene")  # nesting and digits the parser would fail on
     try:
         data = tomllib.loads(source.text)
@@ -207,15 +219,19 @@ def load_scene(path: str | PathLike[str]) -> Scene:
     return _SceneReader(source, file.parent).scene(data)
 
 
-def _read_source(file: Path, what: str) -> SourceFile:
+def _read_source(file: Path, what: str, limit: int) -> SourceFile:
+    """The text of a scene or parameter file: only a regular file of at most `limit` bytes,
+    never waiting on a FIFO (`fxcompat.files.read_input`), and UTF-8."""
     try:
-        return SourceFile(str(file), file.read_text(encoding="utf-8"))
+        data = read_input(file, limit, f"a {what}" if what.endswith("file") else f"a {what} file")
+        text = data.decode("utf-8").replace("\r\n", "\n").replace("\r", "\n")  # as read_text
+        return SourceFile(str(file), text)
     except FileNotFoundError:
         reason = "no such file"
     except UnicodeDecodeError:
         reason = "it is not UTF-8 text"
-    except OSError as exc:
-        reason = exc.strerror or type(exc).__name__
+    except (OSError, ValueError) as exc:  # ValueError: a NUL in the path
+        reason = getattr(exc, "strerror", None) or str(exc)
     raise FxError.at(Code.OPTION, f"cannot read {what} {str(file)!r}: {reason}")
 
 
@@ -498,9 +514,16 @@ class _SceneReader:
 
     def file(self, value: Any, path: Key, code: Code) -> Path:
         file = self.base / self.string(value, path)
-        if not file.is_file():
+        limit, what = _FILE_LIMITS[code]
+        try:  # a FIFO or /dev/zero named here would hang or flood whatever reads it later
+            check_input(file, limit, what)
+        except InputFileError as exc:
+            message = f"{_label(path)}: cannot read {str(file)!r}: {exc.strerror}"
+            raise self.error(path, message, code) from None
+        except (OSError, ValueError):  # not there (or unreachable, or a NUL in the name)
             relative = "" if file.is_absolute() else " (relative to the scene's directory)"
-            raise self.error(path, f"{_label(path)}: no such file {str(file)!r}{relative}", code)
+            message = f"{_label(path)}: no such file {str(file)!r}{relative}"
+            raise self.error(path, message, code) from None
         return file
 
     def choice(self, value: Any, path: Key, choices: Sequence[str]) -> str:
@@ -645,7 +668,7 @@ def load_parameter_file(path: str | PathLike[str]) -> tuple[Value, ...]:
     Raises:
         FxError: if the file is unreadable, not JSON, not one object, or holds another value.
     """
-    source = _read_source(Path(path), "parameter file")
+    source = _read_source(Path(path), "parameter file", MAX_PARAMETER_BYTES)
     check_text(source, "JSON", "parameter file")  # nesting and digits the parser would fail on
     try:
         data = json.loads(source.text)
