@@ -172,7 +172,12 @@ def _rule_callback(rule: Rule, method: Callable[[Any, list[Any]], Any] | None) -
             if nones:
                 items += [None] * nones
             child = children[index]
-            if splice:
+            if splice and not items:
+                # A repetition is left-recursive (`_x_star: _x_star x | x`): taking over the
+                # inner list, not copying it, makes a 100k-statement block linear. Safe, as
+                # LALR hands each reduced value to exactly one parent.
+                items = child.value.children
+            elif splice:
                 items += child.value.children
             else:
                 items.append(child.value if type(child) is _Reduced else child)
