@@ -9,6 +9,7 @@ original (pre-preprocessing) source. Sequences are tuples so nodes stay hashable
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
@@ -560,10 +561,46 @@ def init_list_leaves(init: InitList) -> list[Any]:
 
 def walk(node: Any) -> list[Any]:
     """`node` and every node below it, depth first, in source order."""
-    out = [node]
-    for child in children(node):
-        out.extend(walk(child))
+    # A stack, not recursion: a 10,000-term sum is a tree 10,000 deep.
+    out: list[Any] = []
+    stack = [node]
+    while stack:
+        current = stack.pop()
+        out.append(current)
+        stack.extend(reversed(children(current)))
     return out
+
+
+def deepest(node: Any, limit: int) -> Any:
+    """The first node (in source order) `limit` levels below `node`, else the deepest one:
+    where a tree too deep for a stage's recursion crosses the depth, to locate the error."""
+    found, most = node, 0
+    stack = [(node, 0)]
+    while stack:
+        current, depth = stack.pop()
+        if depth >= limit:
+            return current
+        if depth > most:
+            found, most = current, depth
+        stack.extend((child, depth + 1) for child in reversed(children(current)))
+    return found
+
+
+def left_chain(
+    node: BinaryOp, through: Callable[[BinaryOp], bool] | None = None
+) -> tuple[Any, list[BinaryOp]]:
+    """A left-associative chain `a + b - c ...` as its leftmost operand and its operators,
+    innermost (`a + b`) first, so a stage can walk a sum of any length in a loop instead of
+    recursing once per term. `through(op)` (all by default) says whether the chain goes on
+    into a left operand that is itself a BinaryOp; where it does not, that operand is the leaf.
+    """
+    spine = [node]
+    left = node.left
+    while isinstance(left, BinaryOp) and (through is None or through(left)):
+        spine.append(left)
+        left = left.left
+    spine.reverse()
+    return left, spine
 
 
 def dump(node: Any, indent: int = 0) -> str:

@@ -263,7 +263,17 @@ _BITWISE: dict[str, Callable[[Values, Values], Any]] = {
 
 
 def _binary(expr: ast.BinaryOp, env: Env) -> Values:
-    left, right = _pair(_evaluate(expr.left, env), _evaluate(expr.right, env))
+    # A chain `a + b + c ...` folds in a loop from its innermost operator out, so a sum of
+    # any length stays off Python's stack.
+    leaf, spine = ast.left_chain(expr)
+    value = _evaluate(leaf, env)
+    for op in spine:
+        value = _operator(op, value, _evaluate(op.right, env))
+    return value
+
+
+def _operator(expr: ast.BinaryOp, left_value: Values, right_value: Values) -> Values:
+    left, right = _pair(left_value, right_value)
     if expr.op in _ARITHMETIC:
         a, b = _arithmetic(left, right)
         return np.asarray(_ARITHMETIC[expr.op](a, b))

@@ -227,7 +227,7 @@ def _expr(e: Any) -> str:
     if isinstance(e, ast.StringLiteral):
         return '"' + e.value.replace("\\", "\\\\").replace('"', '\\"') + '"'
     if isinstance(e, ast.BinaryOp):
-        return f"({_expr(e.left)} {e.op} {_expr(e.right)})"
+        return _chain(e)
     if isinstance(e, ast.UnaryOp):
         return f"{e.op}({_expr(e.operand)})"
     if isinstance(e, ast.PostfixOp):
@@ -239,6 +239,15 @@ def _expr(e: Any) -> str:
     if isinstance(e, ast.Comma):
         return f"({_expr(e.left)}, {_expr(e.right)})"
     return _postfix(e)
+
+
+def _chain(e: ast.BinaryOp) -> str:
+    """`((a + b) + c)`: a left-associative chain in a loop, not a recursion per term."""
+    leaf, spine = ast.left_chain(e)
+    parts = [_expr(leaf)]
+    for op in spine:
+        parts += (" ", op.op, " ", _expr(op.right), ")")
+    return "(" * len(spine) + "".join(parts)
 
 
 def _postfix(e: Any) -> str:

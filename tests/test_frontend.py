@@ -332,10 +332,14 @@ def test_ten_thousand_nested_parentheses_are_a_located_error_quickly() -> None:
     assert info.value.diagnostics[0].span.col == 12 + 256  # type: ignore[union-attr]
 
 
-def test_a_very_long_operator_chain_is_an_error_not_a_recursion_crash() -> None:
+def test_a_very_long_operator_chain_type_checks_as_fxc_takes_it() -> None:
+    # The stages walk a chain in a loop: its length is no nesting.
     source = "float f(float a) { return " + " + ".join(["a"] * 30_000) + "; }\n"
-    with pytest.raises(FxError, match="nested too deeply"):
-        typed(source)
+    tm = typed(source)
+    value = tm.module.decls[0].body.stmts[0].value
+    assert str(tm.type_of(value)) == "float"
+    leaf, operators = ast.left_chain(value)
+    assert isinstance(leaf, ast.Name) and len(operators) == 29_999
 
 
 def test_an_oversized_effect_is_refused() -> None:

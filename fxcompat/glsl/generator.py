@@ -262,10 +262,24 @@ class GLSL330:
         return str(int(node.value)), PRIMARY
 
     def visit_BinaryOp(self, node: ast.BinaryOp) -> tuple[str, int]:
-        prec = PRECEDENCE[node.op]
-        left = self.wrap(node.left, prec)
-        right = self.wrap(node.right, prec + 1)
-        return f"{left} {node.op} {right}", prec
+        # A chain `a + b + c ...` prints in a loop from its innermost operator out, into a
+        # list of parts joined once: a sum of any length stays off Python's stack and costs
+        # linear time. A left operand needing parentheses encloses everything printed so
+        # far, which starts at the leaf, so its "(" goes to the front as a count.
+        leaf, spine = ast.left_chain(node, self._prints_as_is)
+        text, current = self.visit(leaf)
+        parts, opens = [text], 0
+        for op in spine:
+            prec = PRECEDENCE[op.op]
+            if current < prec:
+                opens += 1
+                parts.append(")")
+            parts += (" ", op.op, " ", self.wrap(op.right, prec + 1))
+            current = prec
+        return "(" * opens + "".join(parts), current
+
+    def _prints_as_is(self, node: ast.BinaryOp) -> bool:
+        return lower_node(node, self.typed, self.naming) is None
 
     def visit_UnaryOp(self, node: ast.UnaryOp) -> tuple[str, int]:
         operand = self.wrap(node.operand, UNARY)

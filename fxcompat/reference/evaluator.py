@@ -285,9 +285,14 @@ class Evaluator(StatementRunner):
         return new if prefix else old
 
     def visit_BinaryOp(self, node: ast.BinaryOp) -> Value:
-        left = np.asarray(self.eval(node.left))
-        right = np.asarray(self.eval(node.right))
-        return binary(node.op, left, right, self.type_of(node.left))
+        # A chain `a + b + c ...` runs in a loop from its innermost operator out, so a sum of
+        # any length stays off Python's stack.
+        leaf, spine = ast.left_chain(node)
+        value = np.asarray(self.eval(leaf))
+        for op in spine:
+            right = np.asarray(self.eval(op.right))
+            value = binary(op.op, value, right, self.type_of(op.left))
+        return value
 
     def visit_Assign(self, node: ast.Assign) -> Value:
         path = self.lvalue(node.target)

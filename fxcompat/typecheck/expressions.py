@@ -152,8 +152,21 @@ class ExpressionChecker(SamplerStateReads):
             self.sink.error(Code.BOOL_LVALUE, message, target.span)
 
     def expr_BinaryOp(self, expr: ast.BinaryOp) -> tuple[Any, Type]:
-        left, lt = self.expr(expr.left)
+        # A chain `a + b + c ...` is checked in a loop from its innermost operator out (in
+        # the order recursion would take), so a sum of any length stays off Python's stack.
+        leaf, spine = ast.left_chain(expr)
+        left, lt = self.expr(leaf)
+        for node in spine[:-1]:
+            right, rt = self.expr(node.right)
+            new, t = self.binary(node, left, lt, right, rt)
+            left, lt = self.typed(new, t), t
         right, rt = self.expr(expr.right)
+        return self.binary(expr, left, lt, right, rt)
+
+    def binary(
+        self, expr: ast.BinaryOp, left: Any, lt: Type, right: Any, rt: Type
+    ) -> tuple[Any, Type]:
+        """`expr` with its operands checked: `left` of type `lt`, `right` of type `rt`."""
         if ERROR in (lt, rt):
             return dataclasses.replace(expr, left=left, right=right), ERROR
         common = operand_type(expr.op, lt, rt)
