@@ -9,15 +9,16 @@ from __future__ import annotations
 
 import os
 import time
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from fxcompat import ast
 from fxcompat.diagnostics import Code, Diagnostic, DiagnosticSink, FxError
 from fxcompat.effect import EffectModel, build
 from fxcompat.glsl import Translation, translate_effect
 from fxcompat.includes import IncludeRootArg
-from fxcompat.parse import parse
+from fxcompat.parse import parse, too_deep
 from fxcompat.preprocess import Preprocessed, preprocess
 from fxcompat.source import SourceFile
 from fxcompat.typecheck import TypedModule, check
@@ -89,6 +90,25 @@ def _compile(
     lap("preprocess")
     module = parse(pre)
     lap("parse")
+    try:
+        return _compile_module(
+            pre, module, path, half_pixel_offset, found, all_variants, lap, timings
+        )
+    except RecursionError:
+        raise too_deep(module) from None
+
+
+def _compile_module(
+    pre: Preprocessed,
+    module: ast.Module,
+    path: SourceFile | str | os.PathLike[str],
+    half_pixel_offset: bool,
+    found: list[Diagnostic],
+    all_variants: bool,
+    lap: Callable[[str], None],
+    timings: dict[str, float],
+) -> CompiledEffect:
+    """The stages after parsing; `lap` times each into `timings`."""
     typed = check(module)
     lap("typecheck")
     sink = DiagnosticSink()

@@ -101,6 +101,15 @@ def _too_deep(pre: Preprocessed) -> FxError:
                       pre.line_map.span(1, 1))  # fmt: skip
 
 
+def too_deep(tree: Any) -> FxError:
+    """The error for a tree too deep for a later stage's recursion (the stages walk operator
+    chains in loops, so this takes nesting: calls in calls, else-if ladders, `- - - x`),
+    located at the first construct MAX_NESTING levels down, where the depth is crossed."""
+    node = ast.deepest(tree, MAX_NESTING)
+    message = f"expressions or statements nested deeper than {MAX_NESTING} levels"
+    return FxError.at(Code.SYNTAX, message, getattr(node, "span", None))
+
+
 def _parse_recovering(parser: Lark, pre: Preprocessed) -> tuple[Any, list[FxError]]:
     text: str | None = pre.text
     errors: list[FxError] = []
@@ -130,4 +139,4 @@ def _trial_error(text: str) -> UnexpectedInput:
     raise AssertionError("the two parsers disagree on whether the text parses")
 
 
-__all__ = ["ToAst", "parse"]
+__all__ = ["ToAst", "parse", "too_deep"]

@@ -12,7 +12,8 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from fxcompat import ast
-from fxcompat.diagnostics import Code, Diagnostic, FxError, Severity
+from fxcompat.diagnostics import Diagnostic, FxError, Severity
+from fxcompat.parse import too_deep
 from fxcompat.typecheck.checker import Checker
 from fxcompat.typecheck.rules import matrix_elements
 from fxcompat.typecheck.scope import Symbol, SymbolKind
@@ -71,9 +72,8 @@ def check(module: ast.Module) -> TypedModule:
     try:
         rewritten = checker.check_module(module)
     except RecursionError:
-        # A chain of thousands of operators nests the tree deeper than Python's stack.
-        raise FxError.at(Code.SYNTAX, "an expression is nested too deeply to process",
-                         module.span) from None  # fmt: skip
+        # Thousands of nested calls or unary operators nest deeper than Python's stack.
+        raise too_deep(module) from None
     errors = [d for d in checker.sink.items if d.severity is Severity.ERROR]
     if errors:
         raise FxError(errors)
