@@ -9,6 +9,7 @@ search for it; fxcompat's own checks (content, runtime, options) use `E####`.
 from __future__ import annotations
 
 import enum
+import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
@@ -77,18 +78,23 @@ class Diagnostic:
     span: Span | None = None
 
     def render(self, *, snippet: bool = True) -> str:
-        """The fxc-style line, then (if the source is known) the source line and a caret."""
+        """The fxc-style line, then (if the source is known) the source line and a caret.
+
+        Control characters from the source (an ANSI escape, a bidirectional override) are
+        shown escaped (`\\x1b`), here and in the message, so a file cannot drive the terminal
+        it is checked in; a long line is cut to `SNIPPET_COLUMNS` around the caret.
+        """
         where = f"{self.span}: " if self.span else ""
-        head = f"{where}{self.severity.value} {self.code.value}: {self.message}"
+        head = escaped(f"{where}{self.severity.value} {self.code.value}: {self.message}")
         if not snippet or self.span is None or self.span.source is None:
             return head
-        text = self.span.source.line(self.span.line).expandtabs(4)
-        if not text.strip():
+        line = self.span.source.line(self.span.line)
+        if not line.strip():
             return head
         width = 1
         if self.span.end_line == self.span.line:
             width = max(1, self.span.end_col - self.span.col)
-        caret = " " * (self.span.col - 1) + "^" + "~" * (width - 1)
+        text, caret = source_snippet(line, self.span.col, width)
         return f"{head}\n    {text}\n    {caret}"
 
     def record(self) -> dict[str, str | int | None]:
@@ -103,6 +109,81 @@ class Diagnostic:
             "col": span.col if span else None,
             "message": self.message,
         }
+
+
+# ---- showing source text safely ----------------------------------------------------------------
+
+SNIPPET_COLUMNS = 120  # a snippet's width; a longer line is cut around the caret, with "…"
+_SNIPPET_BEFORE = 40  # columns kept before the caret when a line is cut (more near its end)
+_TAB = 4
+# What a terminal would act on rather than show: C0 and C1 controls (ESC starts an ANSI
+# sequence), DEL, line and paragraph separators, the bidirectional marks and overrides that
+# reorder what is shown ("Trojan source") and the zero-width no-break space.
+_CONTROL = re.compile(
+    "[\x00-\x08\x0b-\x1f\x7f-\x9f\u061c\u200e\u200f\u2028-\u202e\u2066-\u2069\ufeff]"
+)
+
+
+def _escape(char: str) -> str:
+    code = ord(char)
+    return f"\\x{code:02x}" if code < 0x100 else f"\\u{code:04x}"
+
+
+def escaped(text: str) -> str:
+    """`text` with every control character shown as an escape (`\\x1b`, `\\u202e`); tabs and
+    line breaks stay (a message may span lines; the snippet expands tabs itself)."""
+    return _CONTROL.sub(lambda m: _escape(m.group()), text)
+
+
+def source_snippet(line: str, col: int, width: int = 1) -> tuple[str, str]:
+    """A source line as shown under a message, and the caret line under it: `^~~` below the
+    `width` characters from 1-based `col`. Tabs expand (4 columns), control characters and
+    "\\n"/"\\r" show escaped, and a line wider than SNIPPET_COLUMNS is cut to a window around
+    the caret marked "…" where it is cut, so a 4 MB line prints as one short one."""
+    at = min(max(col - 1, 0), len(line))
+    # Only the characters that can be shown are looked at: each shows as one column at least.
+    first = max(0, at - SNIPPET_COLUMNS)
+    pieces = _pieces(line[first : at + SNIPPET_COLUMNS])
+    at -= first
+    widths = [len(p) for p in pieces]
+    before = sum(widths[:at])
+    after = sum(widths[at:])
+    cut_end = first + len(pieces) < len(line)
+    if first == 0 and not cut_end and before + after <= SNIPPET_COLUMNS:
+        start, end = 0, len(pieces)  # the whole line fits
+    else:
+        room = SNIPPET_COLUMNS - 2  # the two "…"
+        keep_before = max(_SNIPPET_BEFORE, room - after)
+        start, shown = at, 0
+        while start > 0 and shown + widths[start - 1] <= keep_before:
+            start -= 1
+            shown += widths[start]
+        end = at
+        while end < len(pieces) and shown + widths[end] <= room:
+            shown += widths[end]
+            end += 1
+    lead = "…" if first + start > 0 else ""
+    tail = "…" if end < len(pieces) or cut_end else ""
+    text = lead + "".join(pieces[start:end]) + tail
+    offset = len(lead) + sum(widths[start:at])
+    marked = max(1, sum(widths[at : min(at + width, end)]))
+    return text, " " * offset + "^" + "~" * (marked - 1)
+
+
+def _pieces(text: str) -> list[str]:
+    """What each character of `text` shows as: itself, spaces for a tab, or its escape."""
+    pieces: list[str] = []
+    column = 0
+    for char in text:
+        if char == "\t":
+            piece = " " * (_TAB - column % _TAB)
+        elif char in "\n\r" or _CONTROL.match(char):
+            piece = _escape(char)
+        else:
+            piece = char
+        pieces.append(piece)
+        column += len(piece)
+    return pieces
 
 
 def error(code: Code, message: str, span: Span | None = None) -> Diagnostic:
