@@ -21,6 +21,7 @@ from fxcompat.astbuild import ToAst
 from fxcompat.diagnostics import Code, FxError
 from fxcompat.lalr import BuildingLark, open_grammar, trial_parser, unboxed
 from fxcompat.recovery import recovered, syntax_error
+from fxcompat.source import Span
 
 if TYPE_CHECKING:
     from fxcompat.preprocess import Preprocessed
@@ -66,23 +67,27 @@ def _parse_with(parser: BuildingLark, pre: Preprocessed) -> ast.Module:
 
 
 def _check_size(pre: Preprocessed) -> None:
-    first = pre.line_map.span(1, 1)
     if len(pre.text) > MAX_SOURCE_CHARS:
         message = (
             f"the effect is {len(pre.text) // 1024} KiB after preprocessing; fxcompat reads at "
-            f"most {MAX_SOURCE_CHARS // 1024} KiB"
+            f"most {MAX_SOURCE_CHARS // 1024} KiB (the limit is crossed here)"
         )
-        raise FxError.at(Code.SYNTAX, message, first)
+        raise FxError.at(Code.SYNTAX, message, _span_at(pre, MAX_SOURCE_CHARS))
     text = pre.text
     if text.count("(") + text.count("[") + text.count("{") <= MAX_NESTING:
         return  # too few brackets to nest that deep: skip the scan
     depth = _bracket_depths(text)
     if depth.size and depth.max() > MAX_NESTING:
         offset = int(np.argmax(depth > MAX_NESTING))
-        line = pre.text.count("\n", 0, offset) + 1
-        col = offset - (pre.text.rfind("\n", 0, offset) + 1) + 1
         message = f"brackets nested deeper than {MAX_NESTING} levels"
-        raise FxError.at(Code.SYNTAX, message, pre.line_map.span(line, col))
+        raise FxError.at(Code.SYNTAX, message, _span_at(pre, offset))
+
+
+def _span_at(pre: Preprocessed, offset: int) -> Span:
+    """Where character `offset` of the preprocessed text came from (in an include, there)."""
+    line = pre.text.count("\n", 0, offset) + 1
+    col = offset - (pre.text.rfind("\n", 0, offset) + 1) + 1
+    return pre.line_map.span(line, col)
 
 
 def _bracket_depths(text: str) -> npt.NDArray[np.int64]:
