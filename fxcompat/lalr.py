@@ -51,10 +51,24 @@ def open_grammar(cls: type[Lark], compiled: bool, **options: Any) -> Lark:
 
 @functools.cache
 def trial_parser() -> Lark:
-    """A pure-Python, tree-building parser for what follows a syntax error: it gives the
-    full exception (what was expected: lark_cython cannot say) and runs recovery's trial
-    parses, which only ask how far a text parses."""
-    return open_grammar(Lark, compiled=False)
+    """A pure-Python parser for what follows a syntax error: it gives the full exception
+    (what was expected: lark_cython cannot say) and runs recovery's trial parses, which only
+    ask how far a text parses. It builds nothing (`_Recognizer`)."""
+    return open_grammar(_Recognizer, compiled=False)
+
+
+class _Recognizer(Lark):
+    """Lark whose reductions build nothing: a tree is not needed to find an error, and lark's
+    own tree copies a repetition's children at every reduction (quadratic in a long list)."""
+
+    def _prepare_callbacks(self) -> None:
+        super()._prepare_callbacks()
+        for rule in list(self._callbacks):
+            self._callbacks[rule] = _nothing
+
+
+def _nothing(children: list[Any]) -> None:
+    return None
 
 
 @runtime_checkable
