@@ -207,7 +207,8 @@ def load_scene(path: str | PathLike[str]) -> Scene:
 
 def _read_source(file: Path, what: str) -> SourceFile:
     try:
-        return SourceFile(str(file), file.read_text(encoding="utf-8"))
+        # utf-8-sig: a BOM (Windows editors write one) is dropped, as in an effect file.
+        return SourceFile(str(file), file.read_text(encoding="utf-8-sig"))
     except FileNotFoundError:
         reason = "no such file"
     except UnicodeDecodeError:
