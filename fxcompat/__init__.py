@@ -17,8 +17,8 @@ from __future__ import annotations
 import importlib
 import os
 import sys
-import types
 from collections.abc import Mapping, Sequence
+from types import ModuleType  # a name `types` would be replaced by fxcompat.types
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
@@ -47,13 +47,13 @@ _LAZY = {
 }
 
 
-class _Package(types.ModuleType):
+class _Package(ModuleType):
     """This package's module type: importing the submodule `fxcompat.preprocess` or
     `fxcompat.parse` would set the package attribute of that name to the module, replacing
     the function of the same name below; the function stays."""
 
     def __setattr__(self, name: str, value: Any) -> None:
-        if name in _STAGE_FUNCTIONS and isinstance(value, types.ModuleType):
+        if name in _STAGE_FUNCTIONS and isinstance(value, ModuleType):
             return
         super().__setattr__(name, value)
 

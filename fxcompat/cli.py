@@ -15,12 +15,13 @@ from __future__ import annotations
 import argparse
 import sys
 import time
+import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from fxcompat.diagnostics import Code, Diagnostic, FxError, Severity, WarningPolicy
+from fxcompat.diagnostics import Code, Diagnostic, FxError, Severity, WarningPolicy, escaped
 from fxcompat.render_options import (
     CONTENT_OPTIONS,
     DEFAULT_SIZE,
@@ -102,11 +103,19 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = _parser()
     args = parser.parse_args(argv)
     handler: Callable[[argparse.Namespace], int] = args.handler
-    try:
-        return handler(args)
-    except FxError as exc:
-        print(str(exc), file=sys.stderr)
-        return 1
+    with warnings.catch_warnings():
+        warnings.showwarning = _show_warning
+        try:
+            return handler(args)
+        except FxError as exc:
+            print(str(exc), file=sys.stderr)
+            return 1
+
+
+def _show_warning(message: Warning | str, *_: Any, **__: Any) -> None:
+    """A Python warning (the reference renderer's, or one a library gives) as one of ours:
+    `warning: MESSAGE`, without the path and source line of the code that warned."""
+    print(escaped(f"warning: {message}"), file=sys.stderr)
 
 
 def _parser() -> argparse.ArgumentParser:

@@ -106,4 +106,5 @@ def value_bytes(value: Any, t: Type) -> bytes:
         return np.ascontiguousarray(array, dtype="i4").tobytes()
     if kind is Kind.UINT:
         return np.ascontiguousarray(array, dtype="u4").tobytes()
-    return np.ascontiguousarray(array, dtype="f4").tobytes()
+    with np.errstate(over="ignore"):  # 1e39 is inf in float32, as the GPU reads it
+        return np.ascontiguousarray(array, dtype="f4").tobytes()
