@@ -604,24 +604,44 @@ def left_chain(
 
 
 def dump(node: Any, indent: int = 0) -> str:
-    """A readable, span-free rendering of the tree, one node per line (for --stage parse)."""
-    pad = "  " * indent
-    if not dataclasses.is_dataclass(node):
-        return pad + repr(node)
-    lines = [pad + type(node).__name__]
-    for f in dataclasses.fields(node):
-        if f.name == "span":
+    """A readable, span-free rendering of the tree, one node per line (for --stage parse).
+
+    A chain of two or more binary operators prints flat, as `BinaryOp chain` with its operands
+    and operators left to right (grouped from the left), not 10,000 levels deep; the tree is
+    walked with a stack, so no input is too deep to print.
+    """
+    lines: list[str] = []
+    # (value, depth, field name): a field prints as `name: value`, or `name:` above its nodes.
+    stack: list[tuple[Any, int, str | None]] = [(node, indent, None)]
+    while stack:
+        value, depth, name = stack.pop()
+        pad = "  " * depth
+        if name is not None:
+            if isinstance(value, tuple) and any(dataclasses.is_dataclass(v) for v in value):
+                lines.append(f"{pad}{name}:")
+                stack.extend((v, depth + 1, None) for v in reversed(value))
+            elif dataclasses.is_dataclass(value):
+                lines.append(f"{pad}{name}:")
+                stack.append((value, depth + 1, None))
+            else:
+                lines.append(f"{pad}{name}: {value!r}")
             continue
-        value = getattr(node, f.name)
-        lines.append(_dump_field(f.name, value, indent + 1))
+        if not dataclasses.is_dataclass(value):
+            lines.append(pad + repr(value))
+            continue
+        fields: list[tuple[str, Any]]
+        if isinstance(value, BinaryOp) and isinstance(value.left, BinaryOp):
+            leaf, spine = left_chain(value)
+            lines.append(pad + "BinaryOp chain")
+            fields = [("operand", leaf)]
+            for op in spine:
+                fields += (("op", op.op), ("operand", op.right))
+        else:
+            lines.append(pad + type(value).__name__)
+            fields = [
+                (f.name, getattr(value, f.name))
+                for f in dataclasses.fields(value)
+                if f.name != "span"
+            ]
+        stack.extend((v, depth + 1, n) for n, v in reversed(fields))
     return "\n".join(lines)
-
-
-def _dump_field(name: str, value: Any, indent: int) -> str:
-    pad = "  " * indent
-    if isinstance(value, tuple) and any(dataclasses.is_dataclass(v) for v in value):
-        inner = "\n".join(dump(v, indent + 1) for v in value)
-        return f"{pad}{name}:\n{inner}"
-    if dataclasses.is_dataclass(value):
-        return f"{pad}{name}:\n{dump(value, indent + 1)}"
-    return f"{pad}{name}: {value!r}"

@@ -13,6 +13,7 @@ import re
 
 import numpy as np
 
+from fxcompat import ast
 from fxcompat.compiler import compile_effect
 from fxcompat.reference import evaluate_function
 from fxcompat.source import SourceFile
@@ -55,6 +56,11 @@ def _check_sum(terms: int, constants: int) -> None:
     np.testing.assert_allclose(value, x * terms, rtol=1e-9)
     total, _, _ = evaluate_function(typed, "Total", [])
     assert int(np.asarray(total).ravel()[0]) == constants * (constants + 1) // 2
+    # `--stage parse` prints each chain flat: a line per operator and operand, not a level.
+    tree = ast.dump(typed.module)
+    assert tree.count("BinaryOp chain") == 2
+    assert tree.count("op: '+'") == terms - 1 + constants - 1
+    assert max(len(line) for line in tree.splitlines()) < 100
 
 
 def test_a_600_term_sum_translates_and_sums_every_term() -> None:
