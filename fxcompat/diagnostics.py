@@ -82,10 +82,12 @@ class Diagnostic:
 
         Control characters from the source (an ANSI escape, a bidirectional override) are
         shown escaped (`\\x1b`), here and in the message, so a file cannot drive the terminal
-        it is checked in; a long line is cut to `SNIPPET_COLUMNS` around the caret.
+        it is checked in; a long line is cut to `SNIPPET_COLUMNS` around the caret, and a
+        message longer than `MESSAGE_CHARS` (quoting a huge token) loses its middle.
         """
         where = f"{self.span}: " if self.span else ""
-        head = escaped(f"{where}{self.severity.value} {self.code.value}: {self.message}")
+        message = shortened(self.message)
+        head = escaped(f"{where}{self.severity.value} {self.code.value}: {message}")
         if not snippet or self.span is None or self.span.source is None:
             return head
         line = self.span.source.line(self.span.line)
@@ -127,6 +129,17 @@ _CONTROL = re.compile(
 def _escape(char: str) -> str:
     code = ord(char)
     return f"\\x{code:02x}" if code < 0x100 else f"\\u{code:04x}"
+
+
+MESSAGE_CHARS = 1000  # a message quoting a huge token or #error line keeps its ends
+
+
+def shortened(message: str) -> str:
+    """`message`, its middle cut to "…" when it is longer than MESSAGE_CHARS."""
+    if len(message) <= MESSAGE_CHARS:
+        return message
+    keep = MESSAGE_CHARS // 2
+    return f"{message[:keep]}…{message[-keep:]}"
 
 
 def escaped(text: str) -> str:

@@ -78,8 +78,18 @@ def test_a_4_mb_line_prints_a_short_message(tmp_path: Path) -> None:
     assert len(run.stderr) < 1000
 
 
+def test_a_message_quoting_a_huge_line_keeps_only_its_ends(tmp_path: Path) -> None:
+    _write(tmp_path, "error.fx", "#error start " + "A" * 200_000 + " end\nfloat x;\n")
+    run = run_fxcompat(["translate", "error.fx", "-o", "out"], tmp_path)
+    handled(run)
+    located(run)
+    assert len(run.stderr) < 2000
+    head = next(line for line in run.stderr.splitlines() if " error X1503" in line)
+    assert "#error: start AAA" in head and "A…A" in head and head.endswith("AAA end")
+
+
 def test_nesting_too_deep_is_located_at_the_construct_in_the_include(tmp_path: Path) -> None:
-    unary = "-" * 3000
+    unary = "- " * 3000
     _write(tmp_path, "deep.fxh", f"// helpers\n\nfloat Deep(float a)\n{{ return {unary}a; }}\n")
     brackets = "(" * 300 + "1" + ")" * 300
     _write(tmp_path, "brackets.fxh", f"// constants\nstatic const float K = {brackets};\n")
