@@ -224,7 +224,8 @@ def _read_source(file: Path, what: str, limit: int) -> SourceFile:
     never waiting on a FIFO (`fxcompat.files.read_input`), and UTF-8."""
     try:
         data = read_input(file, limit, f"a {what}" if what.endswith("file") else f"a {what} file")
-        text = data.decode("utf-8").replace("\r\n", "\n").replace("\r", "\n")  # as read_text
+        # utf-8-sig: a BOM (Windows editors write one) is dropped, as in an effect file.
+        text = data.decode("utf-8-sig").replace("\r\n", "\n").replace("\r", "\n")  # as read_text
         return SourceFile(str(file), text)
     except FileNotFoundError:
         reason = "no such file"
