@@ -143,7 +143,7 @@ def test_overflowing_math_prints_no_python_warning(tmp_path: Path) -> None:
     _write(
         tmp_path,
         "over.fx",
-        "float Big = 1e39;\n"
+        "float Big = 3e38 * 10;\n"  # folds to infinity: a literal of 1e39 is refused (X3000)
         "float4 PS(float2 uv : TEXCOORD0) : COLOR0\n"
         "{\n    float e = exp(1000 * uv.x + 1000);\n"
         "    return float4(saturate(e), e * 0, log(uv.x - 2) + Big, 1);\n}\n" + TECHNIQUE,
