@@ -501,7 +501,9 @@ def process_texture(
         values = premultiply_alpha(values)
     if options.resize_to_power_of_two:
         values = resize_to_power_of_two(values)
-    return make_texture(texels(values), "2D", generate_mipmaps=options.generate_mipmaps, name=name)
+    level0 = texels(values)
+    del values  # the float64 texels are dropped before the mip chain makes its own
+    return make_texture(level0, "2D", generate_mipmaps=options.generate_mipmaps, name=name)
 
 
 def load_processed_texture(

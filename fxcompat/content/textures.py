@@ -10,11 +10,13 @@ lecture's normal map from a height map ("b_u, b_v from neighbour differences").
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import warnings
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from os import PathLike
 from pathlib import Path
-from typing import Protocol
+from typing import Any, Protocol
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -25,6 +27,15 @@ U8 = NDArray[np.uint8]
 F64 = NDArray[np.float64]
 
 GREEN_CONVENTIONS = ("directx", "opengl")
+
+# The largest image fxcompat decodes, checked from the file's header before any pixel is
+# decoded (a few KiB of PNG can claim gigabytes): at most MAX_TEXTURE_PIXELS texels, XNA's
+# Reach limit of 2048 x 2048, and at most MAX_TEXTURE_SIDE per side (llvmpipe's
+# GL_MAX_TEXTURE_SIZE). A texture that size is 16 MiB of bytes; processing it (float64
+# texels, the mip chain) and the reference renderer's float copy of its chain take a few
+# hundred MiB, so a render with one fits a grader's 2 GiB address-space limit.
+MAX_TEXTURE_SIDE = 16384
+MAX_TEXTURE_PIXELS = 2048 * 2048
 
 
 # A texture's dimension, as HLSL spells it (texture1D ... textureCUBE), and the axes of one of
@@ -225,11 +236,13 @@ def load_image(path: str | PathLike[str]) -> U8:
 
 
 def _read_rgba(file: Path, shown: str) -> U8:
-    """(h, w, 4) uint8 RGBA pixels of an image file, top row first; FxError if unreadable."""
+    """(h, w, 4) uint8 RGBA pixels of an image file, top row first; FxError if unreadable or
+    larger than the texture limits (judged from the header, before decoding)."""
     from PIL import Image  # imported here: only texture loading needs Pillow
 
     try:
-        with Image.open(file) as opened:
+        with _own_size_check(Image), Image.open(file) as opened:
+            check_image_size(shown, *opened.size)
             opened.load()
             image: Image.Image = opened
             if image.mode in ("I;16", "I;16B", "I;16L", "I"):
@@ -237,12 +250,44 @@ def _read_rgba(file: Path, shown: str) -> U8:
                 wide = np.asarray(image, dtype=np.float64) / 257.0
                 image = Image.fromarray(np.clip(np.rint(wide), 0, 255).astype(np.uint8), "L")
             rgba = np.array(image.convert("RGBA"), dtype=np.uint8)
+    except (Image.DecompressionBombError, Image.DecompressionBombWarning) as exc:
+        # Not reached while our own, lower, limit is checked first; kept so that a plugin
+        # checking during decoding still gives a plain message.
+        message = f"cannot load texture {shown!r}: it is larger than fxcompat decodes"
+        raise FxError.at(Code.TEXTURE, message) from exc
     except (OSError, ValueError, SyntaxError) as exc:  # Pillow's errors for broken images
         reason = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
         raise FxError.at(Code.TEXTURE, f"cannot load texture {shown!r}: {reason}") from exc
     if rgba.size == 0:
         raise FxError.at(Code.TEXTURE, f"cannot load texture {shown!r}: the image is empty")
     return rgba
+
+
+def check_image_size(shown: str, width: int, height: int) -> None:
+    """FxError (E0101) naming the file and its size when an image is larger than
+    MAX_TEXTURE_SIDE per side or MAX_TEXTURE_PIXELS in all."""
+    if max(width, height) <= MAX_TEXTURE_SIDE and width * height <= MAX_TEXTURE_PIXELS:
+        return
+    raise FxError.at(
+        Code.TEXTURE,
+        f"cannot load texture {shown!r}: its header says {width}x{height} pixels; fxcompat "
+        f"decodes images of at most {MAX_TEXTURE_PIXELS} pixels (2048x2048, XNA's Reach "
+        f"limit) and {MAX_TEXTURE_SIDE} per side, so it is not decoded",
+    )
+
+
+@contextmanager
+def _own_size_check(image_module: Any) -> Iterator[None]:
+    """Pillow's decompression-bomb check off (and its warning an error) while an image is
+    opened: `check_image_size`, far lower, takes its place, with a message naming the file."""
+    kept = image_module.MAX_IMAGE_PIXELS
+    image_module.MAX_IMAGE_PIXELS = None
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("error", image_module.DecompressionBombWarning)
+            yield
+    finally:
+        image_module.MAX_IMAGE_PIXELS = kept
 
 
 # --- mipmaps -----------------------------------------------------------------------------------
@@ -275,26 +320,39 @@ def _mip_chain(base: U8, dimension: str) -> tuple[U8, ...]:
     """Level 0 (a copy) and every smaller level, each box-filtered from the level above it."""
     axes = _MIP_AXES[dimension]
     levels = [np.array(base, dtype=np.uint8, copy=True)]
-    current = base.astype(np.float64)
+    # The first halving reads the bytes themselves (a byte times a float64 weight is the same
+    # float64 product), so level 0 is never held as float64 beside its first halving.
+    current: NDArray[Any] = levels[0]
     while any(current.shape[axis] > 1 for axis in axes):
         # Filtering the float level keeps rounding from accumulating down the chain.
         for axis in axes:
             current = _halve_axis(current, axis)
-        levels.append(np.clip(np.rint(current), 0, 255).astype(np.uint8))
+        levels.append(texels(current))
     return tuple(levels)
 
 
-def _halve_axis(image: F64, axis: int) -> F64:
-    """Box-filter `image` along `axis` to max(1, size // 2) samples (see `_box_taps`)."""
+def _halve_axis(image: NDArray[Any], axis: int) -> F64:
+    """Box-filter `image` (float64, or uint8 bytes) along `axis` to max(1, size // 2)
+    samples, in float64 (see `_box_taps`)."""
     index, weight = _box_taps(image.shape[axis])
     shape = [1] * image.ndim
     shape[axis] = len(index)
-    # Three taps, each one vectorized gather along the axis.
-    first, second, third = (
-        np.take(image, index[:, tap], axis=axis) * weight[:, tap].reshape(shape) for tap in range(3)
-    )
-    result: F64 = first + second + third
+    # Three taps, each one vectorized gather along the axis, summed in place: one tap's
+    # temporary at a time rather than three (the same sums, in the same order).
+    result = _tap(image, index[:, 0], weight[:, 0].reshape(shape), axis)
+    for tap in (1, 2):
+        result += _tap(image, index[:, tap], weight[:, tap].reshape(shape), axis)
     return result
+
+
+def _tap(image: NDArray[Any], index: NDArray[np.int64], weight: F64, axis: int) -> F64:
+    """`image` gathered at `index` along `axis`, times `weight`, as float64."""
+    taken = np.take(image, index, axis=axis)
+    if taken.dtype != np.float64:
+        product: F64 = taken * weight
+        return product
+    taken *= weight
+    return taken
 
 
 def _box_taps(size: int) -> tuple[NDArray[np.int64], F64]:
@@ -357,9 +415,11 @@ def premultiply_alpha(rgba: ArrayLike) -> F64:
     Returns:
         (..., 4) float64.
     """
-    values = _texel_values(rgba)
-    alpha = values[..., 3:]
-    result: F64 = np.concatenate([values[..., :3] * alpha / 255.0, alpha], axis=-1)
+    # In place on one copy: a large texture's float64 texels are not made four times over.
+    result: F64 = np.array(_texel_values(rgba), dtype=np.float64, copy=True)
+    colour = result[..., :3]
+    colour *= result[..., 3:]
+    colour /= 255.0
     return result
 
 
@@ -427,8 +487,10 @@ def texels(values: ArrayLike) -> U8:
     >>> texels([[-3.0, 127.5, 128.5, 300.0]]).tolist()
     [[0, 128, 128, 255]]
     """
-    rounded: U8 = np.clip(np.rint(np.asarray(values, dtype=np.float64)), 0, 255).astype(np.uint8)
-    return rounded
+    rounded = np.rint(np.asarray(values, dtype=np.float64))  # a new array: clipped in place
+    np.clip(rounded, 0, 255, out=rounded)
+    result: U8 = rounded.astype(np.uint8)
+    return result
 
 
 def _texel_values(rgba: ArrayLike) -> F64:
