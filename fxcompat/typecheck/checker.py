@@ -54,6 +54,8 @@ class Checker(StatementChecker):
         for f in decl.fields:
             t = self.with_dims(self.resolve_type(f.type), f.array_dims)
             fields.append(StructField(f.name, t, f.semantic, f.modifiers))
+            if not self.fits(Struct(decl.name, tuple(fields)), f.span):
+                break  # the struct's members so far already hold too much
         self.structs[decl.name] = Struct(decl.name, tuple(fields))
 
     def check_global(self, decl: ast.VarDecl) -> ast.VarDecl:

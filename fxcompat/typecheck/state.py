@@ -42,6 +42,10 @@ from fxcompat.types import (
 
 ERROR = Other("<error>")  # the type of an expression that already produced a diagnostic
 MAX_ARRAY_LENGTH = 65536  # fxc's bound on an array dimension (X3059)
+# The most scalar components one array or struct may hold in all: 65536 float4 registers,
+# the largest single array X3059 lets through. A struct of arrays made an array multiplies
+# past what any shader stage holds (and what a renderer can allocate); it is refused here.
+MAX_COMPONENTS = MAX_ARRAY_LENGTH * 4
 
 _FLOATING = (Kind.HALF, Kind.FLOAT, Kind.DOUBLE)
 
@@ -205,7 +209,22 @@ class CheckerState:
             if dim is not None and length is None:
                 return ERROR  # already reported; the error type silences follow-on errors
             t = Array(t, length if length is not None else 0)
+            if not self.fits(t, dim.span if dim is not None else ast.NO_SPAN):
+                return ERROR
         return t
+
+    def fits(self, t: Type, span: Any) -> bool:
+        """Whether `t` holds at most MAX_COMPONENTS scalars in all; else an error (X3059)."""
+        count = component_count(t)
+        if count <= MAX_COMPONENTS:
+            return True
+        message = (
+            f"'{t}' holds {count} components in all; one array or struct may hold at most "
+            f"{MAX_COMPONENTS} ({MAX_ARRAY_LENGTH} float4), more than any shader stage has "
+            "registers for"
+        )
+        self.sink.error(Code.ARRAY_SIZE_RANGE, message, span)
+        return False
 
     def constant_int(self, expr: Any) -> int | None:
         """An array size: a constant integer expression of literals and earlier constants,
