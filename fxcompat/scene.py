@@ -38,9 +38,10 @@ from fxcompat.content import (
 from fxcompat.content.completion import complete_inputs
 from fxcompat.content.particles import describe_cloud, particle_cloud
 from fxcompat.content.primitives import clip_quad, preview_torus, y_up
-from fxcompat.diagnostics import Code, Diagnostic, DiagnosticSink, FxError
+from fxcompat.diagnostics import Code, Diagnostic, DiagnosticSink, FxError, warning
 from fxcompat.includes import IncludeRoot
 from fxcompat.runtime import Effect, RenderTarget, xna
+from fxcompat.runtime.render import check_target_size
 from fxcompat.runtime.states import restore_default_states
 from fxcompat.scene_file import BASIC_EFFECT, Camera, Matrix, Scene, fit_value, load_scene
 from fxcompat.source import Span
@@ -309,7 +310,11 @@ def _posed_models(
 def _draw_gl(scene: Scene, effect: Effect, content: Content, float32: bool) -> npt.NDArray[Any]:
     ctx = effect.ctx
     samples = min(scene.samples, ctx.max_samples) if scene.samples > 1 else 0
-    target = RenderTarget(ctx, scene.size, float32=float32, samples=samples)
+    if samples < scene.samples and scene.samples > 1:
+        for first in effect.current_technique.passes[:1]:  # reported with the draw's warnings
+            first.warnings.add(_fewer_samples(scene, samples, ctx.max_samples))
+    with located(scene.spans.get("size")):
+        target = RenderTarget(ctx, scene.size, float32=float32, samples=samples)
     try:
         target.clear(scene.clear)
         ctx.viewport = (0, 0, *scene.size)
@@ -322,6 +327,15 @@ def _draw_gl(scene: Scene, effect: Effect, content: Content, float32: bool) -> n
         return target.read()
     finally:
         target.release()
+
+
+def _fewer_samples(scene: Scene, samples: int, most: int) -> Diagnostic:
+    """The warning for an MSAA sample count the driver lacks: it renders with its most."""
+    message = (
+        f"{scene.samples} samples per pixel asked for; the OpenGL driver multisamples with at "
+        f"most {most} (GL_MAX_SAMPLES), so the image is drawn with {samples}"
+    )
+    return warning(Code.OPTION, message, scene.spans.get("samples"))
 
 
 def _draw_reference(
@@ -337,6 +351,8 @@ def _draw_reference(
             "the reference renderer does not multisample; render it larger and scale it down",
             scene.spans.get("samples"),
         )
+    with located(scene.spans.get("size")):
+        check_target_size(scene.size, "rgba32f" if float32 else "rgba8")
     target = reference_target(scene.size, scene.clear, rgba8=not float32)
     for span, mesh, sprites in _posed_models(scene, effect, content):
         with located(span):

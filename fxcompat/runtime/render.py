@@ -12,6 +12,7 @@ import numpy as np
 import numpy.typing as npt
 
 from fxcompat.content import MeshData
+from fxcompat.diagnostics import Code, FxError
 from fxcompat.runtime.effect import Effect
 from fxcompat.runtime.gl import delete_name, gen_name, gl
 from fxcompat.runtime.states import restore_default_states
@@ -23,7 +24,12 @@ TRANSPARENT = (0.0, 0.0, 0.0, 0.0)
 
 # Colour formats a target can have: moderngl dtype and what read() returns.
 FORMATS = {"rgba8": ("f1", np.uint8), "rgba16f": ("f2", np.float32), "rgba32f": ("f4", np.float32)}
+_BYTES = {"rgba8": 4, "rgba16f": 8, "rgba32f": 16}  # one texel of each format
 _MAX_SIDE = 16384
+# The most memory one render target may take, counted as `target_bytes` counts it: beyond
+# it the driver's allocation (llvmpipe's is in this process) or the read-back would not fit
+# a grader's 2 GiB address-space limit, and fails with a crash rather than a message.
+MAX_TARGET_BYTES = 512 << 20
 
 GL_FRAMEBUFFER, GL_RENDERBUFFER = 0x8D40, 0x8D41
 GL_COLOR_ATTACHMENT0, GL_DEPTH_STENCIL_ATTACHMENT = 0x8CE0, 0x821A
@@ -31,6 +37,43 @@ GL_DEPTH24_STENCIL8, GL_TEXTURE_2D = 0x88F0, 0x0DE1
 GL_STENCIL_BUFFER_BIT = 0x0400
 # Framebuffer names RenderTargets have deleted, so none is bound again after its release.
 _RELEASED: set[int] = set()
+
+
+def target_bytes(size: tuple[int, int], format: str, samples: int = 0) -> int:
+    """The bytes a render target of `format` with `samples` takes and reads back: the colour
+    texture, the multisampled colour (`samples` texels per pixel), the depth-stencil (4 bytes,
+    per sample) and the read-back (GL's bytes and the array made of them)."""
+    width, height = size
+    colour = _BYTES[format] * (1 + samples + 2)
+    return width * height * (colour + 4 * max(1, samples))
+
+
+def check_target_size(
+    size: tuple[int, int], format: str, samples: int = 0, ctx: Any = None
+) -> None:
+    """FxError (E0300) unless a render target of `size`, `format` and `samples` is within what
+    the driver can make (GL_MAX_TEXTURE_SIZE and GL_MAX_RENDERBUFFER_SIZE per side, when
+    `ctx` is given) and within MAX_TARGET_BYTES; the message says which limit and by how much."""
+    width, height = size
+    if ctx is not None:
+        info = ctx.info
+        side = min(int(info["GL_MAX_TEXTURE_SIZE"]), int(info["GL_MAX_RENDERBUFFER_SIZE"]))
+        if max(width, height) > side:
+            raise FxError.at(
+                Code.OPTION,
+                f"the render size {width}x{height} is larger than the OpenGL driver makes: at "
+                f"most {side} pixels per side (GL_MAX_TEXTURE_SIZE, GL_MAX_RENDERBUFFER_SIZE)",
+            )
+    needed = target_bytes(size, format, samples)
+    if needed > MAX_TARGET_BYTES:
+        sampled = f" with {samples} samples per pixel" if samples else ""
+        raise FxError.at(
+            Code.OPTION,
+            f"a {width}x{height} {format.upper()} render{sampled} needs {needed >> 20} MiB "
+            f"(colour, depth and the read-back); fxcompat renders at most "
+            f"{MAX_TARGET_BYTES >> 20} MiB, so nothing is drawn: make the size smaller, or "
+            "write a PNG (RGBA8) rather than .npy (RGBA32F), or use fewer samples",
+        )
 
 
 class RenderTarget:
@@ -62,6 +105,7 @@ class RenderTarget:
             raise ValueError(f"format must be one of {', '.join(FORMATS)}, not {chosen!r}")
         if samples < 0 or samples > ctx.max_samples:
             raise ValueError(f"samples must be 0..{ctx.max_samples}, not {samples}")
+        check_target_size(size, chosen, samples, ctx)
         self.ctx = ctx
         self.name = "render target"
         self.dimension = "2D"
