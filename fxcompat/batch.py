@@ -65,6 +65,7 @@ class Options:
     defines: Mapping[str, str] = field(default_factory=dict)
     include_dirs: tuple[Path, ...] = ()
     include_root: Path | None = None
+    allow_outside: tuple[Path, ...] = ()  # folders outside its root a scene may read
     half_pixel_offset: bool = False
     force: bool = False
     warnings: WarningPolicy = field(default_factory=WarningPolicy)  # -W: which fail a file
@@ -76,7 +77,8 @@ class Options:
             "warnings": [self.warnings.default, [list(c) for c in self.warnings.codes]],
         }
         if command == "render":  # a scene gives its own defines and include directories
-            return common
+            allowed = {"allow_outside": [str(d) for d in self.allow_outside]}
+            return {**common, **(allowed if self.allow_outside else {})}
         return {
             "defines": sorted(self.defines.items()),
             "include_dirs": [str(d) for d in self.include_dirs],
@@ -194,7 +196,7 @@ def _prepare_render(task: Task) -> Task | FileResult:
 
     path = task.root / task.file
     try:
-        scene = load_scene(path)
+        scene = load_scene(path, folder=task.root, allow_outside=task.options.allow_outside)
     except FxError:  # not cached (there is nothing to key it on); it takes no time
         _remove_outputs(task)
         raise
@@ -242,7 +244,9 @@ def _render(task: Task) -> FileResult:
     from fxcompat.scene import compile_scene, draw_compiled
     from fxcompat.scene_file import load_scene
 
-    scene = load_scene(task.root / task.file)
+    scene = load_scene(
+        task.root / task.file, folder=task.root, allow_outside=task.options.allow_outside
+    )
     npy = task.output.endswith(".npy")
     try:
         root = task.include_root or _include_root(task, scene.effect, scene.include_root)

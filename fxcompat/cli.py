@@ -328,6 +328,17 @@ def _render_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--technique", help="technique name (default: the first)")
     parser.add_argument(
+        "--allow-outside",
+        action="append",
+        default=[],
+        type=Path,
+        metavar="DIR",
+        help="a folder outside the scene's root that a scene file (or each scene of a folder) "
+        "may read its effect, models, textures and include folders from; repeatable. A scene "
+        "reads only inside its root otherwise (paths given on the command line are not "
+        "confined)",
+    )
+    parser.add_argument(
         "--strict",
         action="store_true",
         help="no preview rig: parameters and textures nobody gives stay zero and black, as XNA "
@@ -500,6 +511,7 @@ def _run_folder(command: str, args: argparse.Namespace, reporter: Reporter) -> i
         defines=parse_defines(getattr(args, "defines", [])),
         include_dirs=tuple(getattr(args, "include_dirs", [])),
         include_root=getattr(args, "include_root", None),
+        allow_outside=tuple(getattr(args, "allow_outside", [])),
         half_pixel_offset=args.d3d9_half_pixel,
         force=args.force,
         warnings=reporter.policy,
@@ -645,8 +657,10 @@ def run_examples(args: argparse.Namespace) -> int:
 def run_render(args: argparse.Namespace) -> int:
     from fxcompat.outputs import output_format, write_image
     from fxcompat.scene import compile_scene, draw_compiled
+    from fxcompat.scene_paths import allowed_folders
 
     reporter = Reporter.of(args)
+    allowed_folders(args.allow_outside)  # each must be a folder, said once, not per scene
     if args.effect is not None:
         require_input(args.effect, "effect, scene or folder")
         if args.effect.is_dir():
@@ -716,10 +730,17 @@ def _scene(args: argparse.Namespace) -> Scene:
     from fxcompat.scene_file import load_scene
 
     if args.effect is None or not is_scene_file(args.effect):
+        if args.allow_outside:
+            raise FxError.at(
+                Code.OPTION,
+                "--allow-outside applies to a scene file or a folder of them: the paths a "
+                "command line names are read wherever they are",
+            )
         scene = scene_from_options(args)
     else:
         _no_content_options(args, f"a scene file: {str(args.effect)!r}")
-        scene = with_output_options(load_scene(args.effect), args)
+        scene = load_scene(args.effect, allow_outside=args.allow_outside)
+        scene = with_output_options(scene, args)
     return replace(scene, strict=True) if args.strict else scene
 
 

@@ -36,6 +36,7 @@ from fxcompat.diagnostics import Code, FxError
 from fxcompat.effect import value_shape
 from fxcompat.includes import inside
 from fxcompat.runtime import CORNFLOWER_BLUE, EffectParameter, xna
+from fxcompat.scene_paths import ScenePaths
 from fxcompat.source import SourceFile, Span
 from fxcompat.suggest import did_you_mean
 from fxcompat.toml_keys import Key, KeyLocator
@@ -185,24 +186,32 @@ _TOML_AT = re.compile(r"\s*\(at line (\d+), column (\d+)\)\s*$")
 _VALUE_HELP = "a number, true/false, a list of numbers, or a list of rows for a matrix"
 
 
-def load_scene(path: str | PathLike[str]) -> Scene:
+def load_scene(
+    path: str | PathLike[str],
+    *,
+    folder: str | PathLike[str] | None = None,
+    allow_outside: Sequence[str | PathLike[str]] = (),
+) -> Scene:
     """Read and check the TOML scene file at `path` (see docs/scenes.md).
 
     Paths in the file are relative to the file's directory; files and directories it names
-    must exist. Which parameters exist is only known to the effect, so a value for an unknown
-    parameter is reported by `bind_effect`, at the value's line.
+    must exist, and lie inside the scene's root or an `allow_outside` folder
+    (`fxcompat.scene_paths`; `folder` is the folder a batch was given). Which parameters exist
+    is only known to the effect, so a value for an unknown parameter is reported by
+    `bind_effect`, at the value's line.
 
     Raises:
         FxError: for unreadable or invalid TOML, an unknown key, a value of the wrong type or
             range, or a missing file, located in the scene file where it can be.
     """
     file = Path(path)
+    paths = ScenePaths.of(file, folder, allow_outside)
     source = _read_source(file, "scene")
     try:
         data = tomllib.loads(source.text)
     except tomllib.TOMLDecodeError as exc:
         raise _toml_error(source, str(exc)) from None
-    return _SceneReader(source, file.parent).scene(data)
+    return _SceneReader(source, file.parent, paths).scene(data)
 
 
 def _read_source(file: Path, what: str) -> SourceFile:
@@ -234,9 +243,10 @@ def _toml_error(source: SourceFile, message: str) -> FxError:
 class _SceneReader:
     """Turns a decoded scene table into a `Scene`, checking each key and value on the way."""
 
-    def __init__(self, source: SourceFile, base: Path):
+    def __init__(self, source: SourceFile, base: Path, paths: ScenePaths):
         self.source = source
         self.base = base
+        self.paths = paths
         self.locator = KeyLocator(source.text)
 
     def span(self, path: Key) -> Span:
@@ -269,10 +279,23 @@ class _SceneReader:
             values=self.values(data.get("parameters", {})),
             textures=self.textures(data.get("textures", {})),
             processor=self.processor(data.get("processor", {})),
-            spans={key: self.span((key,)) for key in ("effect", "technique") if key in data},
+            spans=self.spans(data),
             strict=self.flag(data["strict"], ("strict",)) if "strict" in data else False,
             **self.output(data.get("output", {})),
         )
+
+    def spans(self, data: dict[str, Any]) -> dict[str, Span]:
+        """Where the keys later messages point at are: effect, technique, [output] size and
+        samples (a render too large for the driver is located at the size)."""
+        spans: dict[str, Span] = {}
+        for key in ("effect", "technique"):
+            if key in data:
+                spans[key] = self.span((key,))
+        output = data.get("output")
+        for key in ("size", "samples"):
+            if isinstance(output, dict) and key in output:
+                spans[key] = self.span(("output", key))
+        return spans
 
     # -- tables
 
@@ -463,7 +486,7 @@ class _SceneReader:
             raise self.error(
                 path, f"'include_dirs' must be a list of directories, not {_show(value)}"
             )
-        directories = tuple(self.base / self.string(item, path) for item in value)
+        directories = tuple(self.base / self.confined(item, path) for item in value)
         for directory in directories:
             if not directory.is_dir():
                 raise self.error(path, f"'include_dirs': no such directory {str(directory)!r}")
@@ -472,7 +495,7 @@ class _SceneReader:
     def include_root(self, value: Any, effect: Path) -> Path:
         """The folder the effect's includes are confined to: it must hold the effect."""
         path: Key = ("include_root",)
-        root = self.base / self.string(value, path)
+        root = self.base / self.confined(value, path)
         if not root.is_dir():
             raise self.error(path, f"'include_root': no such directory {str(root)!r}")
         if not inside(os.path.realpath(effect), os.path.realpath(root)):
@@ -490,8 +513,16 @@ class _SceneReader:
             raise self.error(path, f"{_label(path)} must be a string, not {_show(value)}")
         return value
 
+    def confined(self, value: Any, path: Key, code: Code = Code.OPTION) -> str:
+        """`value`, a path string, if the scene may read there (`ScenePaths.problem`)."""
+        written = self.string(value, path)
+        problem = self.paths.problem(self.base, written)
+        if problem is not None:
+            raise self.error(path, f"{_label(path)}: {_show(written)}: {problem}", code)
+        return written
+
     def file(self, value: Any, path: Key, code: Code) -> Path:
-        file = self.base / self.string(value, path)
+        file = self.base / self.confined(value, path, code)
         if not file.is_file():
             relative = "" if file.is_absolute() else " (relative to the scene's directory)"
             raise self.error(path, f"{_label(path)}: no such file {str(file)!r}{relative}", code)

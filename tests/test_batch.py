@@ -509,7 +509,9 @@ def test_render_a_folder_of_scenes_as_single_renders_do(
     assert sorted(tree(out)) == ["lab3/water.npy", "uv.png"]
     for scene, image in (("uv.toml", "uv.png"), ("lab3/water.toml", "lab3/water.npy")):
         single = tmp_path / "single" / image
-        assert main(["render", str(scenes / scene), "-o", str(single)]) == 0
+        # Alone, a scene's root is its folder (lab3/): ../uv.fx needs --allow-outside.
+        alone = ["render", str(scenes / scene), "--allow-outside", str(scenes)]
+        assert main([*alone, "-o", str(single)]) == 0
         assert (out / image).read_bytes() == single.read_bytes()
     assert np.load(out / "lab3" / "water.npy")[0, 0, 2] == pytest.approx(2.0)
     capsys.readouterr()

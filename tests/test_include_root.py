@@ -152,13 +152,15 @@ def scene_file(project: Path, root_line: str, name: str = "lit.toml") -> Path:
 def test_a_scenes_include_root_is_relative_to_it_and_must_hold_its_effect(
     project: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    scene = load_scene(scene_file(project, 'include_root = ".."'))
+    # The scene's own root is its folder (scenes/), so it reads the project beside it only
+    # with --allow-outside.
+    outside = ["--allow-outside", str(project)]
+    scene = load_scene(scene_file(project, 'include_root = ".."'), allow_outside=[project])
     assert scene.include_root == project / "scenes" / ".."
-    assert (
-        main(["render", str(project / "scenes" / "lit.toml"), "-o", str(tmp_path / "a.npy")]) == 0
-    )
+    lit = str(project / "scenes" / "lit.toml")
+    assert main(["render", lit, *outside, "-o", str(tmp_path / "a.npy")]) == 0
     without = scene_file(project, "", "without.toml")
-    assert main(["render", str(without), "-o", str(tmp_path / "b.npy")]) == 1
+    assert main(["render", str(without), *outside, "-o", str(tmp_path / "b.npy")]) == 1
     assert "(the effect's folder)" in capsys.readouterr().err
     assert not (tmp_path / "b.npy").exists()
     for value, words in (
@@ -167,7 +169,7 @@ def test_a_scenes_include_root_is_relative_to_it_and_must_hold_its_effect(
     ):
         bad = scene_file(project, f"include_root = {value}", "bad.toml")
         with pytest.raises(FxError) as raised:
-            load_scene(bad)
+            load_scene(bad, allow_outside=[project])
         (diag,) = raised.value.diagnostics
         shown = project / "scenes" / json.loads(value)
         assert words.format(shown) in diag.message

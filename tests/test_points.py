@@ -275,8 +275,11 @@ def particle_scene(tmp_path: Path, renderer: str) -> Path:
 
 
 def test_the_particle_cloud_scene_agrees_on_gl_and_the_reference(ctx: Any, tmp_path: Path) -> None:
-    gl = render_scene(load_scene(particle_scene(tmp_path, "gl")), ctx=ctx)
-    reference = render_scene(load_scene(particle_scene(tmp_path, "reference")))
+    # The scene names the repository's files by absolute path: outside its root (tmp_path).
+    gl = render_scene(load_scene(particle_scene(tmp_path, "gl"), allow_outside=[ROOT]), ctx=ctx)
+    reference = render_scene(
+        load_scene(particle_scene(tmp_path, "reference"), allow_outside=[ROOT])
+    )
     drawn = np.any(gl[..., :3] > 0.01, axis=2)
     assert 0.05 < drawn.mean() < 0.9, "the cloud should cover part of the image"
     difference = np.abs(gl.astype(np.float64) - reference)

@@ -66,9 +66,10 @@ NormalMap = "textures/brick_normal.png"
 
 @pytest.fixture()
 def lab(tmp_path: Path) -> Path:
-    """A lab directory: the repository's effects, textures and models, and uv.fx."""
+    """A lab directory: copies of the repository's effects, textures and models (a scene
+    reads only inside its root: links out of it are refused), and uv.fx."""
     for name in ("effects", "textures", "models"):
-        (tmp_path / name).symlink_to(ROOT / name, target_is_directory=True)
+        shutil.copytree(ROOT / name, tmp_path / name)
     (tmp_path / "uv.fx").write_text(UV_FX)
     return tmp_path
 
@@ -393,7 +394,7 @@ RENDER_ERRORS = [
 def test_render_reports_effect_and_content_mistakes_at_the_scene_line(
     ctx: Any, lab: Path, capsys: pytest.CaptureFixture[str], text: str, line: int, phrase: str
 ) -> None:
-    (lab / "broken.obj").write_text("f 1 2 3\n")
+    (lab / "broken.obj").write_text("v 0 0 0\n")  # no faces (a bad index is located in it)
     (lab / "no_uvs.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
     (lab / "broken.png").write_text("not an image")
     scene = write(lab, GOOD_HEAD + text)
@@ -445,7 +446,10 @@ def test_output_options_are_refused_with_a_folder_of_scenes(
     assert "--size cannot be used with a folder of scene files" in capsys.readouterr().err
 
 
-def test_paths_are_relative_to_the_scene_file(ctx: Any, lab: Path) -> None:
+def test_paths_are_relative_to_the_scene_file(
+    ctx: Any, lab: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.chdir(lab)  # the scene's root: the current folder, which holds models/
     nested = lab / "labs" / "one"
     nested.mkdir(parents=True)
     shutil.copy(lab / "uv.fx", nested / "local.fx")
