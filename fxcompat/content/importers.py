@@ -5,11 +5,14 @@ OFF (whatever trimesh reads) are read by trimesh here, each mesh instance of the
 its node transform and converted to XNA's conventions (clockwise-front triangles, D3D UVs with
 (0, 0) at the top-left) as a `MeshPart`, and the parts joined by `mesh.concatenate_parts`.
 Every failure a user can cause (a missing file, an unreadable or empty one, NaN positions) is
-an `FxError` (E0100).
+an `FxError` (E0100) in fxcompat's own words, never trimesh's or numpy's: an OBJ file is checked
+first (`objtext.check_obj`: its size, numbers and face indices, each mistake located) and handed
+to trimesh as that text, so trimesh reads no other file (no material library, no image).
 """
 
 from __future__ import annotations
 
+import io
 from os import PathLike
 from pathlib import Path
 from typing import Any
@@ -18,10 +21,16 @@ import numpy as np
 from numpy.typing import NDArray
 
 from fxcompat.content.mesh import MeshData, MeshPart, concatenate_parts, require_finite
+from fxcompat.content.objtext import check_obj, check_obj_size
 from fxcompat.content.xfile import load_x
 from fxcompat.diagnostics import Code, FxError
+from fxcompat.source import SourceFile
 
 __all__ = ["load_model"]
+
+# The formats fxcompat hands trimesh: its meshes, not its archives (zip, tar.gz, bz2 would be
+# unpacked unchecked) nor its point and drawing formats.
+TRIMESH_FORMATS = ("obj", "gltf", "glb", "ply", "stl", "off")
 
 
 def load_model(path: str | PathLike[str]) -> MeshData:
@@ -78,8 +87,18 @@ def _load_parts(file: Path, shown: str) -> list[MeshPart]:
     """The scene's mesh instances as `MeshPart`s; any trimesh failure becomes one FxError line."""
     import trimesh  # imported here: only model loading needs it, and it is slow to import
 
+    kind = file.suffix.lower().lstrip(".")
+    if kind not in TRIMESH_FORMATS:
+        raise FxError.at(
+            Code.CONTENT,
+            f"cannot load model {shown!r}: fxcompat does not read .{kind} models (it reads OBJ, "
+            "glTF/GLB, PLY, STL, OFF and text .x)",
+        )
+    source: Any = str(file)
+    if kind == "obj":
+        source = io.BytesIO(_checked_obj(file, shown).encode("utf-8"))
     try:
-        scene = trimesh.load_scene(str(file), process=False, maintain_order=True)
+        scene = trimesh.load_scene(source, file_type=kind, process=False, maintain_order=True)
         parts = []
         for node in scene.graph.nodes_geometry:
             transform, geometry_name = scene.graph[node]
@@ -87,9 +106,30 @@ def _load_parts(file: Path, shown: str) -> list[MeshPart]:
             if isinstance(geometry, trimesh.Trimesh) and len(geometry.faces):
                 parts.append(_part_from_trimesh(geometry, np.asarray(transform, np.float64)))
     except Exception as exc:  # trimesh raises anything from KeyError to struct.error
-        reason = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
-        raise FxError.at(Code.CONTENT, f"cannot load model {shown!r}: {reason}") from exc
+        # Its words are numpy's and its own internals': not a sentence for a student.
+        message = (
+            f"cannot load model {shown!r}: it cannot be read as a .{kind} file (it is damaged, "
+            "cut short, or another format under this name)"
+        )
+        raise FxError.at(Code.CONTENT, message) from exc
     return parts
+
+
+def _checked_obj(file: Path, shown: str) -> str:
+    """The text of an OBJ file, within the byte limit and checked line by line (UTF-8, or
+    Latin-1 for names in a Windows code page); FxError (E0100) located at a mistake."""
+    try:
+        check_obj_size(shown, file.stat().st_size)
+        data = file.read_bytes()
+    except OSError as exc:
+        reason = exc.strerror or type(exc).__name__
+        raise FxError.at(Code.CONTENT, f"cannot load model {shown!r}: {reason}") from exc
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError:
+        text = data.decode("latin-1")
+    check_obj(SourceFile(shown, text))
+    return text
 
 
 def _part_from_trimesh(geometry: Any, transform: NDArray[np.float64]) -> MeshPart:
