@@ -88,12 +88,14 @@ def test_load_model_of_file_without_triangles_is_fx_error(tmp_path: Path) -> Non
     assert "no triangles" in only_fx_error(caught.value, Code.CONTENT)
 
 
-def test_load_model_with_nan_position_is_fx_error_naming_the_vertex(tmp_path: Path) -> None:
+def test_load_model_with_nan_position_is_fx_error_at_its_line(tmp_path: Path) -> None:
     path = tmp_path / "nan.obj"
     path.write_text("v 0 0 0\nv 1 0 0\nv nan 1 0\nf 1 2 3\n")
     with pytest.raises(FxError) as caught:
         load_model(path)
-    assert "positions at vertices 2" in only_fx_error(caught.value, Code.CONTENT)
+    assert "'nan' is not a finite number" in only_fx_error(caught.value, Code.CONTENT)
+    (diagnostic,) = caught.value.diagnostics
+    assert diagnostic.span is not None and (diagnostic.span.line, diagnostic.span.col) == (3, 3)
 
 
 def test_load_model_reverses_winding_and_flips_v_to_d3d(tmp_path: Path) -> None:
