@@ -13,6 +13,7 @@ to trimesh as that text, so trimesh reads no other file (no material library, no
 from __future__ import annotations
 
 import io
+import re
 from os import PathLike
 from pathlib import Path
 from typing import Any
@@ -31,6 +32,7 @@ __all__ = ["load_model"]
 # The formats fxcompat hands trimesh: its meshes, not its archives (zip, tar.gz, bz2 would be
 # unpacked unchecked) nor its point and drawing formats.
 TRIMESH_FORMATS = ("obj", "gltf", "glb", "ply", "stl", "off")
+_OBJ_COMMENT = re.compile(r"#[^\r\n]*")
 
 
 def load_model(path: str | PathLike[str]) -> MeshData:
@@ -129,7 +131,8 @@ def _checked_obj(file: Path, shown: str) -> str:
     except UnicodeDecodeError:
         text = data.decode("latin-1")
     check_obj(SourceFile(shown, text))
-    return text
+    # Comments dropped (the line breaks kept): trimesh fails on one after a face's corners.
+    return _OBJ_COMMENT.sub("", text)
 
 
 def _part_from_trimesh(geometry: Any, transform: NDArray[np.float64]) -> MeshPart:

@@ -15,6 +15,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from fxcompat.diagnostics import Code, FxError
 from fxcompat.source import SourceFile, Span
 
@@ -36,6 +38,72 @@ def check_obj_size(shown: str, size: int) -> None:
 
 def check_obj(source: SourceFile) -> None:
     """FxError (E0100), located, for the first malformed element or face line of `source`."""
+    if not _well_formed(source.text.replace("\r\n", "\n")):
+        _locate_mistake(source)
+
+
+def _well_formed(text: str) -> bool:
+    """Whether every element and face line is well formed, judged a kind at a time with numpy
+    (the line-by-line check locates a mistake, and takes what this does not: comments on
+    data lines, continuations, tabs, mixed corner forms)."""
+    if "\\\n" in text or "\t" in text:
+        return False
+    groups: dict[str, list[str]] = {"v ": [], "vt": [], "vn": [], "f ": []}
+    for line in text.split("\n"):
+        group = groups.get(line[:2])
+        if group is not None:
+            group.append(line)
+        elif line[:1] in ("v", "f", " ") and line.split(None, 1)[:1] in (["v"], ["f"]):
+            return False  # a bare or indented data line
+    keys = ("v ", "vt", "vn")
+    counts = {kind: len(groups[key]) for kind, key in zip(_CORNER_PARTS, keys, strict=True)}
+    for kind, key in zip(_CORNER_PARTS, keys, strict=True):
+        if not _numbers_well_formed(groups[key], kind):
+            return False
+    return _faces_well_formed(groups["f "], counts)
+
+
+def _numbers_well_formed(lines: list[str], kind: str) -> bool:
+    least, most = _COUNTS[kind]
+    rows = [line.split()[1:] for line in lines]
+    if any(not least <= len(row) <= most for row in rows):
+        return False
+    try:
+        values = np.array([v for row in rows for v in row], dtype=np.float64)
+    except ValueError:  # a token that is not a number
+        return False
+    return bool(np.isfinite(values).all())
+
+
+def _faces_well_formed(lines: list[str], counts: dict[str, int]) -> bool:
+    rows = [line.split()[1:] for line in lines]
+    if not rows:
+        return True
+    if any(len(row) < 3 for row in rows):
+        return False
+    corners = np.array([c for row in rows for c in row])
+    slashes, doubles = np.char.count(corners, "/"), np.char.count(corners, "//")
+    if (slashes != slashes[0]).any() or (doubles != doubles[0]).any() or slashes[0] > 2:
+        return False  # mixed forms: left to the line-by-line check
+    kinds = [kind for kind, _ in zip(_CORNER_PARTS, range(int(slashes[0]) + 1), strict=False)]
+    if doubles[0]:
+        kinds = ["v", "vn"]
+    flat = " ".join(corners.tolist()).replace("/", " ")
+    try:
+        table = np.array(flat.split(), dtype=np.int64).reshape(len(corners), len(kinds))
+    except ValueError:  # not integers
+        return False
+    for column, kind in enumerate(kinds):
+        # A negative index is judged against the whole file here, and against the lines
+        # before its face by the line-by-line check when there is any.
+        indices = table[:, column]
+        if (indices <= 0).any() or indices.max() > counts[kind]:
+            return False
+    return True
+
+
+def _locate_mistake(source: SourceFile) -> None:
+    """The line-by-line check: FxError at the first mistake."""
     lines = list(_logical_lines(source.text))
     totals = dict.fromkeys(_CORNER_PARTS, 0)
     for _, fields in lines:

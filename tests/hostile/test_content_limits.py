@@ -223,3 +223,15 @@ def test_other_model_formats_fail_in_a_plain_sentence(tmp_path: Path) -> None:
         unknown = render_obj(tmp_path, TRIANGLE, f"m.{suffix}")
         handled(unknown)
         assert f"fxcompat does not read .{suffix} models" in unknown.stderr
+
+
+def test_valid_obj_forms_load_by_either_check(tmp_path: Path) -> None:
+    # CRLF, comments on data lines, negative indices, mixed corner forms and a continuation:
+    # all valid OBJ, read without complaint.
+    text = (
+        "# exported\r\nv 0 0 0\r\nv 1 0 0 # x\r\nv 0 1 0\r\nv 1 1 0\r\nvt 0 0\r\nvt 1 0\r\n"
+        "vt 0 1\r\nvn 0 0 1\r\nf 1/1/1 2/2/1 3/3/1\r\nf -3 -1 \\\r\n -2\r\nf 2//1 4//1 3//1\r\n"
+    )
+    run = render_obj(tmp_path, text)
+    handled(run, ok=(0,))
+    no_library_words(run)
