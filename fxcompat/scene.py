@@ -38,6 +38,7 @@ from fxcompat.content import (
 from fxcompat.content.completion import complete_inputs
 from fxcompat.content.particles import describe_cloud, particle_cloud
 from fxcompat.content.primitives import clip_quad, preview_torus, y_up
+from fxcompat.content.textures import MAX_TEXTURE_PIXELS
 from fxcompat.diagnostics import Code, Diagnostic, DiagnosticSink, FxError, warning
 from fxcompat.includes import IncludeRoot
 from fxcompat.runtime import Effect, RenderTarget, xna
@@ -149,6 +150,7 @@ def load_content(scene: Scene, compiled: CompiledEffect | None = None) -> Conten
         meshes = _completed(meshes, compiled, notes)
     textures = {}
     texture_options = scene.processor.texture_options()
+    texels = 0
     for texture in scene.textures:
         with located(texture.span):
             if texture.faces:  # a cube: faces as they are, with their mip chains
@@ -156,7 +158,25 @@ def load_content(scene: Scene, compiled: CompiledEffect | None = None) -> Conten
                 textures[texture.name] = load_cube_texture(texture.faces, generate_mipmaps=mips)
             else:
                 textures[texture.name] = load_processed_texture(texture.path, texture_options)
+            texels += textures[texture.name].levels[0].size // 4
+            _check_texels(texture.name, texels)
     return Content(meshes, textures, tuple(sink.items), tuple(notes))
+
+
+# The most texels (level 0, every face and slice) one render's textures may hold in all: four
+# textures at the largest size one may have. Each is held as bytes, on the GPU and, when the
+# reference renderer samples it (a render's diagnosis does), as floats: many textures at the
+# limit would not fit a grader's 2 GiB address space together.
+MAX_RENDER_TEXELS = 4 * MAX_TEXTURE_PIXELS
+
+
+def _check_texels(name: str, texels: int) -> None:
+    if texels > MAX_RENDER_TEXELS:
+        raise FxError.at(
+            Code.TEXTURE,
+            f"with texture {name!r} the render's textures hold {texels} texels in all; "
+            f"fxcompat loads at most {MAX_RENDER_TEXELS} (four of 2048x2048) for one render",
+        )
 
 
 def _completed(

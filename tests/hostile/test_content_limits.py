@@ -66,6 +66,29 @@ def test_a_30000_square_png_is_not_a_decompression_bomb_traceback(tmp_path: Path
     assert "DecompressionBomb" not in run.stderr
 
 
+def test_a_render_loads_at_most_four_textures_at_the_limit_in_all(tmp_path: Path) -> None:
+    names = [f"T{i}" for i in range(5)]
+    samplers = "".join(
+        f"texture {n}; sampler S{n} = sampler_state {{ Texture = <{n}>; }};\n" for n in names
+    )
+    total = " + ".join(f"tex2D(S{n}, uv)" for n in names)
+    (tmp_path / "five.fx").write_text(
+        f"{samplers}float4 PS(float2 uv : TEXCOORD0) : COLOR0 {{ return {total}; }}\n"
+        "technique T { pass P { PixelShader = compile ps_3_0 PS(); } }\n",
+        encoding="utf-8",
+    )
+    for name in names:
+        bomb_png(tmp_path / f"{name}.png", 2048, 2048)
+    listed = "".join(f'{n} = "{n}.png"\n' for n in names)
+    scene(tmp_path, f'effect = "five.fx"\n[[model]]\npath = "quad"\n[textures]\n{listed}')
+    run = run_fxcompat(["render", "scene.toml", "-o", "out.png"], tmp_path)
+    handled(run)
+    located(run)
+    assert "scene.toml(9,1): error E0101: with texture 'T4' the render's textures hold" in (
+        run.stderr
+    )
+
+
 def test_a_texture_at_the_limit_still_loads(tmp_path: Path) -> None:
     bomb_png(tmp_path / "edge.png", 2048, 2048)  # rows past the data decode as missing
     args = ["render", "--texture", "Texture=edge.png", "--size", "16x16", "-o", "o.png"]
