@@ -116,3 +116,26 @@ def test_command_line_paths_are_the_users_own_and_not_confined(tmp_path: Path) -
     run = run_fxcompat(args, tmp_path)
     handled(run, ok=(0,))
     assert (tmp_path / "out.png").is_file()
+
+
+def test_a_folder_of_scenes_is_their_root_and_allow_outside_opens_another(
+    tmp_path: Path,
+) -> None:
+    scenes, shared = tmp_path / "scenes", tmp_path / "shared"
+    (scenes / "lab").mkdir(parents=True)
+    shared.mkdir()
+    (shared / "brick.png").write_bytes(BRICK.read_bytes())
+    (scenes / "lab" / "a.toml").write_text(
+        '[[model]]\npath = "quad"\n[output]\nsize = [16, 16]\n'
+        '[textures]\nTexture = "../../shared/brick.png"\n',
+        encoding="utf-8",
+    )
+    args = ["render", "scenes", "-o", "out", "--jobs", "1"]
+    refused = run_fxcompat(args, tmp_path)
+    handled(refused)
+    assert "it climbs out of the scene's root 'scenes' (the folder the command was given)" in (
+        refused.stdout + refused.stderr
+    )
+    allowed = run_fxcompat([*args, "--allow-outside", "shared"], tmp_path)
+    handled(allowed, ok=(0,))
+    assert (tmp_path / "out" / "lab" / "a.png").is_file()
