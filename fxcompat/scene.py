@@ -38,9 +38,11 @@ from fxcompat.content import (
 from fxcompat.content.completion import complete_inputs
 from fxcompat.content.particles import describe_cloud, particle_cloud
 from fxcompat.content.primitives import clip_quad, preview_torus, y_up
-from fxcompat.diagnostics import Code, Diagnostic, DiagnosticSink, FxError
+from fxcompat.content.textures import MAX_TEXTURE_PIXELS
+from fxcompat.diagnostics import Code, Diagnostic, DiagnosticSink, FxError, warning
 from fxcompat.includes import IncludeRoot
 from fxcompat.runtime import Effect, RenderTarget, xna
+from fxcompat.runtime.render import check_target_size
 from fxcompat.runtime.states import restore_default_states
 from fxcompat.scene_file import BASIC_EFFECT, Camera, Matrix, Scene, fit_value, load_scene
 from fxcompat.source import Span
@@ -148,6 +150,7 @@ def load_content(scene: Scene, compiled: CompiledEffect | None = None) -> Conten
         meshes = _completed(meshes, compiled, notes)
     textures = {}
     texture_options = scene.processor.texture_options()
+    texels = 0
     for texture in scene.textures:
         with located(texture.span):
             if texture.faces:  # a cube: faces as they are, with their mip chains
@@ -155,7 +158,25 @@ def load_content(scene: Scene, compiled: CompiledEffect | None = None) -> Conten
                 textures[texture.name] = load_cube_texture(texture.faces, generate_mipmaps=mips)
             else:
                 textures[texture.name] = load_processed_texture(texture.path, texture_options)
+            texels += textures[texture.name].levels[0].size // 4
+            _check_texels(texture.name, texels)
     return Content(meshes, textures, tuple(sink.items), tuple(notes))
+
+
+# The most texels (level 0, every face and slice) one render's textures may hold in all: four
+# textures at the largest size one may have. Each is held as bytes, on the GPU and, when the
+# reference renderer samples it (a render's diagnosis does), as floats: many textures at the
+# limit would not fit a grader's 2 GiB address space together.
+MAX_RENDER_TEXELS = 4 * MAX_TEXTURE_PIXELS
+
+
+def _check_texels(name: str, texels: int) -> None:
+    if texels > MAX_RENDER_TEXELS:
+        raise FxError.at(
+            Code.TEXTURE,
+            f"with texture {name!r} the render's textures hold {texels} texels in all; "
+            f"fxcompat loads at most {MAX_RENDER_TEXELS} (four of 2048x2048) for one render",
+        )
 
 
 def _completed(
@@ -309,7 +330,11 @@ def _posed_models(
 def _draw_gl(scene: Scene, effect: Effect, content: Content, float32: bool) -> npt.NDArray[Any]:
     ctx = effect.ctx
     samples = min(scene.samples, ctx.max_samples) if scene.samples > 1 else 0
-    target = RenderTarget(ctx, scene.size, float32=float32, samples=samples)
+    if samples < scene.samples and scene.samples > 1:
+        for first in effect.current_technique.passes[:1]:  # reported with the draw's warnings
+            first.warnings.add(_fewer_samples(scene, samples, ctx.max_samples))
+    with located(scene.spans.get("size")):
+        target = RenderTarget(ctx, scene.size, float32=float32, samples=samples)
     try:
         target.clear(scene.clear)
         ctx.viewport = (0, 0, *scene.size)
@@ -322,6 +347,15 @@ def _draw_gl(scene: Scene, effect: Effect, content: Content, float32: bool) -> n
         return target.read()
     finally:
         target.release()
+
+
+def _fewer_samples(scene: Scene, samples: int, most: int) -> Diagnostic:
+    """The warning for an MSAA sample count the driver lacks: it renders with its most."""
+    message = (
+        f"{scene.samples} samples per pixel asked for; the OpenGL driver multisamples with at "
+        f"most {most} (GL_MAX_SAMPLES), so the image is drawn with {samples}"
+    )
+    return warning(Code.OPTION, message, scene.spans.get("samples"))
 
 
 def _draw_reference(
@@ -337,6 +371,8 @@ def _draw_reference(
             "the reference renderer does not multisample; render it larger and scale it down",
             scene.spans.get("samples"),
         )
+    with located(scene.spans.get("size")):
+        check_target_size(scene.size, "rgba32f" if float32 else "rgba8")
     target = reference_target(scene.size, scene.clear, rgba8=not float32)
     for span, mesh, sprites in _posed_models(scene, effect, content):
         with located(span):
