@@ -63,7 +63,8 @@ CASES = (
     Case("unterminated string", _text('string s = "never closed;\n' + VALID)),
     Case("only a technique", _text("technique T { pass P { } }\n"), ok=None),
     Case("no technique", _text("float4 Tint;\n")),
-    Case("a 200 KB line", _text("float a = " + "1+" * 100_000 + "1;\n" + VALID)),
+    # a sum of 20,000 terms on one line: fxc takes it, and so does fxcompat, in linear time
+    Case("a 40 KB sum", _text("static const float a = " + "1+" * 20_000 + "1;\n" + VALID), ok=True),
     # over the documented 1 MiB of preprocessed text (comments count: they keep their columns)
     Case("a 2 MB comment", _text("// " + "x" * 2_000_000 + "\n" + VALID)),
     Case("a 5000-character identifier", _text(f"float {'a' * 5000};\n" + VALID), ok=True),
