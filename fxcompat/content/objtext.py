@@ -91,7 +91,7 @@ def _faces_well_formed(lines: list[str], counts: dict[str, int]) -> bool:
     flat = " ".join(corners.tolist()).replace("/", " ")
     try:
         table = np.array(flat.split(), dtype=np.int64).reshape(len(corners), len(kinds))
-    except ValueError:  # not integers
+    except (ValueError, OverflowError):  # not integers, or beyond 64 bits
         return False
     for column, kind in enumerate(kinds):
         # A negative index is judged against the whole file here, and against the lines
@@ -218,5 +218,6 @@ def _check_index(
     if abs(index) > count:
         where = "in all" if index > 0 else "before this face"
         lines = f"{count} '{kind}' line{'' if count == 1 else 's'}"
-        message = f"{kind} index {index} is out of range: the file has {lines} {where}"
+        shown = text if len(text) <= 20 else f"{text[:20]}... ({len(text)} digits)"
+        message = f"{kind} index {shown} is out of range: the file has {lines} {where}"
         raise _error(source, line, col, width, message)

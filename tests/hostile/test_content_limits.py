@@ -208,6 +208,16 @@ def test_an_obj_face_index_out_of_range_is_refused_in_own_words(tmp_path: Path) 
     )
 
 
+def test_an_obj_face_index_beyond_64_bits_is_out_of_range_not_a_traceback(
+    tmp_path: Path,
+) -> None:
+    # found by tests/input_fuzzing.py: numpy's int64 conversion overflowed
+    run = render_obj(tmp_path, TRIANGLE + "f 1 2 " + "4" * 51 + "\n")
+    handled(run)
+    located(run)
+    assert "v index 44444444444444444444... (51 digits) is out of range" in run.stderr
+
+
 def test_obj_garbage_numbers_are_located(tmp_path: Path) -> None:
     for text, where in (
         ("v 0 0 0\nv 1 zz 0\nv 0 1 0\nf 1 2 3\n", "m.obj(2,5): error E0100: 'zz' is not a number"),
