@@ -29,6 +29,7 @@ from fxcompat.diagnostics import (
     FxError,
     Severity,
     WarningPolicy,
+    escaped,
 )
 from fxcompat.effect import is_fixed_function
 from fxcompat.includes import IncludeRoot, find_include_root
@@ -256,11 +257,12 @@ def report_text(check: FileCheck, with_warnings: bool = True) -> str:
     """One file: a line saying how it went, then each diagnostic with its caret (the errors
     only, without `with_warnings`)."""
     errors, warnings = check.count(Severity.ERROR), check.count(Severity.WARNING)
+    file = escaped(check.file)  # a submission's name may hold an escape sequence
     if check.ok:
         passes = [s for _, ps in check.techniques for _, s in ps]
         # A pass with shader variants is listed once per variant, as `P0 [VSArray[1], ...]`.
         names = {(t, name.split(" [")[0]) for t, ps in check.techniques for name, _ in ps}
-        head = f"{check.file}: ok, {_plural(len(check.techniques), 'technique')}, "
+        head = f"{file}: ok, {_plural(len(check.techniques), 'technique')}, "
         head += _plural(len(names), "pass")
         if len(names) != len(passes):
             head += f" in {_plural(len(passes), 'variant')}"
@@ -269,7 +271,7 @@ def report_text(check: FileCheck, with_warnings: bool = True) -> str:
         if warnings:
             head += f"; {_plural(warnings, 'warning')}"
     else:
-        head = f"{check.file}: {_plural(errors, 'error')}"
+        head = f"{file}: {_plural(errors, 'error')}"
         head += f", {_plural(warnings, 'warning')}" if warnings else ""
     shown = [
         text

@@ -154,3 +154,14 @@ def test_overflowing_math_prints_no_python_warning(tmp_path: Path) -> None:
         handled(run, ok=(0,))
         assert "RuntimeWarning" not in run.stderr and "Warning:" not in run.stderr
         assert ".py:" not in run.stderr, run.stderr
+
+
+def test_a_file_named_with_an_escape_sequence_is_shown_escaped(tmp_path: Path) -> None:
+    """A submission's file name reaches the terminal only escaped: check's per-file line
+    and its diagnostics both."""
+    name = "lab\x1b[2J.fx"
+    (tmp_path / name).write_text("float4 x;\n", encoding="utf-8")
+    run = run_fxcompat(["check", name], tmp_path)
+    handled(run)
+    assert "\x1b" not in run.stdout + run.stderr
+    assert "lab\\x1b[2J.fx: 1 error" in run.stdout, run.stdout
