@@ -36,6 +36,10 @@ DEFAULT_TOLERANCE = 2 / 255
 DEFAULT_SCALE = 64 / 255
 IMAGE_SUFFIXES = (".png", ".npy")
 MAX_IMAGE_BYTES = (16384 * 16384 * 16) + (1 << 20)  # the largest render: 16384² RGBA32F .npy
+# Pixels an image compared may have, judged from its header before anything is decoded: a
+# few KiB of PNG can claim gigabytes. 4096² is beyond the largest render the default render
+# budget writes, and keeps two images, their difference and the heat-map within 2 GiB.
+MAX_COMPARE_PIXELS = 4096 * 4096
 # Differences within this of the tolerance count as within it, so that 8-bit steps (k/255,
 # not exact in binary) compare as the integers they are.
 _SLACK = 1e-9
@@ -111,7 +115,38 @@ def load_image(path: str | PathLike[str]) -> F64:
     return _read_picture(file, shown)
 
 
+def _too_large(shown: str, width: int, height: int) -> FxError | None:
+    if width * height <= MAX_COMPARE_PIXELS:
+        return None
+    return FxError.at(
+        Code.TEXTURE,
+        f"cannot load image {shown!r}: its header says {width}x{height} pixels; fxcompat "
+        f"compares images of at most {MAX_COMPARE_PIXELS} pixels (4096x4096), so it is not read",
+    )
+
+
+def _npy_shape(file: Path) -> tuple[int, ...] | None:
+    """The array shape a `.npy` header declares, or None when it has no readable header."""
+    try:
+        with file.open("rb") as stream:
+            version = np.lib.format.read_magic(stream)
+            if version == (1, 0):
+                shape, _, _ = np.lib.format.read_array_header_1_0(stream)
+            elif version == (2, 0):
+                shape, _, _ = np.lib.format.read_array_header_2_0(stream)
+            else:  # a later format: np.load judges it
+                return None
+    except (OSError, ValueError, SyntaxError, EOFError):
+        return None
+    return tuple(int(n) for n in shape)
+
+
 def _read_npy(file: Path, shown: str) -> F64:
+    shape = _npy_shape(file)
+    if shape is not None and len(shape) >= 2:
+        refused = _too_large(shown, shape[1], shape[0])
+        if refused is not None:
+            raise refused
     try:
         data = np.load(file, allow_pickle=False)
     except (OSError, ValueError, EOFError) as exc:
@@ -127,6 +162,9 @@ def _read_picture(file: Path, shown: str) -> F64:
 
     try:
         with Image.open(file) as image:
+            refused = _too_large(shown, *image.size)  # before decoding: a bomb stays unread
+            if refused is not None:
+                raise refused
             image.load()
             if image.mode in _WIDE_GREY:  # keep all 16 bits rather than Pillow's 8-bit clip
                 grey = np.clip(np.asarray(image, dtype=np.float64) / 65535.0, 0.0, 1.0)

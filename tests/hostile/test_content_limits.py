@@ -268,3 +268,21 @@ def test_valid_obj_forms_load_by_either_check(tmp_path: Path) -> None:
     run = render_obj(tmp_path, text)
     handled(run, ok=(0,))
     no_library_words(run)
+
+
+def test_compare_reads_no_bomb_png_or_npy(tmp_path: Path) -> None:
+    """`compare` judges each image's size from its header: a 9400² PNG bomb and a .npy whose
+    header claims 30000² pixels are refused unread, naming the size."""
+    bomb_png(tmp_path / "bomb.png", 9400, 9400)
+    small = tmp_path / "small.png"
+    bomb_png(small, 8, 8)
+    run = run_fxcompat(["compare", "bomb.png", "small.png"], tmp_path)
+    handled(run, ok=(2,))  # compare's status for an input it cannot read
+    assert "its header says 9400x9400 pixels" in run.stderr, run.stderr
+    with (tmp_path / "huge.npy").open("wb") as stream:
+        np.lib.format.write_array_header_1_0(
+            stream, {"descr": "<f4", "fortran_order": False, "shape": (30000, 30000, 4)}
+        )
+    run = run_fxcompat(["compare", "huge.npy", "small.png"], tmp_path)
+    handled(run, ok=(2,))  # compare's status for an input it cannot read
+    assert "its header says 30000x30000 pixels" in run.stderr, run.stderr
