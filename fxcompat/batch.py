@@ -9,11 +9,11 @@ resolving includes from the file's own folder and the `-I` directories, inside t
 root (the folder given, unless `--include-root` or a scene's `include_root` names another; see
 `fxcompat.includes`). Workers come from a fork server started before any GL context exists, so
 each worker makes its own context on its first scene; none is ever shared across a fork. A
-worker writes its task's outputs, each whole or not at all: a translation as the folder
-`OUT/<path>/` (the files of `fxcompat translate FX -o`), a render as `OUT/<path>.png` (or
-`.npy`). A file that fails gets no output (what its last recorded run wrote is removed) and its
-summary row names the first error; it never stops the batch, and neither does a worker that
-dies.
+worker writes its task's outputs, each whole or not at all and only through real folders
+under `OUT` (never a symbolic link): a translation as the folder `OUT/<path>/` (the files of
+`fxcompat translate FX -o`), a render as `OUT/<path>.png` (or `.npy`). A file that fails
+gets no output (what its last recorded run wrote is removed) and its summary row names the
+first error; it never stops the batch, and neither does a worker that dies.
 
 Results are cached in `OUT/.fxcompat-cache` (see `fxcompat.cache`): a rerun redoes only what
 changed or is missing, and `force` ignores the cache. Progress is a bar on a terminal and one
@@ -36,11 +36,18 @@ from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import IO, Any, TypeVar
 
-from fxcompat.cache import Inputs, OutputCache, cache_key, effect_inputs, scene_inputs
+from fxcompat.cache import (
+    Inputs,
+    OutputCache,
+    cache_key,
+    effect_inputs,
+    output_parts,
+    output_path,
+    scene_inputs,
+)
 from fxcompat.compiler import CompiledEffect, compile_effect
 from fxcompat.diagnostics import Code, Diagnostic, FxError, Severity, WarningPolicy
 from fxcompat.files import (
-    remove_output,
     remove_temporaries,
     write_bytes_atomically,
     write_text_atomically,
@@ -207,7 +214,7 @@ def _prepare_render(task: Task) -> Task | FileResult:
 def _cached(task: Task) -> Task | FileResult:
     if task.options.force:
         return task
-    row = OutputCache(task.out).lookup(task.file, task.key)
+    row = OutputCache(task.out).lookup(task.file, task.key, lambda name: _owns(task, name))
     return task if row is None else _from_cache(row)
 
 
@@ -232,7 +239,7 @@ def _translate(task: Task) -> FileResult:
         _remove_outputs(task)
         return _store(task, _failed(task.file, kept))
     files = {name: text.encode("utf-8") for name, text in translation_files(compiled).items()}
-    write_tree_atomically(task.out / task.output, files)
+    write_tree_atomically(output_path(task.out, task.output, make_folders=True), files)
     outputs = tuple(f"{task.output}/{name}" for name in files)
     _remove_outputs(task, keep=outputs)
     return _store(task, _succeeded(task.file, compiled, kept, outputs))
@@ -257,8 +264,8 @@ def _render(task: Task) -> FileResult:
     if _has_errors(warnings):  # -W error
         _remove_outputs(task)
         return _store(task, _failed(task.file, warnings))
-    (task.out / task.output).parent.mkdir(parents=True, exist_ok=True)
-    write_bytes_atomically(task.out / task.output, image_bytes(image, "npy" if npy else "png"))
+    target = output_path(task.out, task.output, make_folders=True)
+    write_bytes_atomically(target, image_bytes(image, "npy" if npy else "png"))
     _remove_outputs(task, keep=(task.output,))  # an image of the format the scene had before
     return _store(task, _succeeded(task.file, compiled, warnings, (task.output,)))
 
@@ -282,17 +289,43 @@ def _store(task: Task, result: FileResult) -> FileResult:
 
 def _remove_outputs(task: Task, keep: Sequence[str] = ()) -> None:
     """Remove what this file's last recorded run wrote, but for `keep` (what this run wrote):
-    a file that fails leaves no output, not an old one. Only recorded outputs go; nothing else
-    in the folder is touched."""
-    depth = len(Path(task.file).parts)  # a translation's files: remove its folder
+    a file that fails leaves no output, not an old one. Only what a valid cache entry records
+    as this file's own output goes (`_owns`), and only as `OutputCache.remove` removes (a
+    regular file, or recorded files in a real folder, reached through real folders)."""
+    kept = {_top(task, name) for name in keep}
+    recorded = [n for n in OutputCache(task.out).previous_outputs(task.file) if _owns(task, n)]
+    for top in {_top(task, name) for name in recorded}:
+        if top not in kept:
+            inside = {name.rsplit("/", 1)[1] for name in recorded if name.startswith(f"{top}/")}
+            OutputCache(task.out).remove(top, inside)
 
-    def top(output: str) -> tuple[str, ...]:
-        return tuple(output.split("/")[:depth])
 
-    kept = {top(output) for output in keep}
-    for old in {top(output) for output in OutputCache(task.out).previous_outputs(task.file)}:
-        if old not in kept:
-            remove_output(task.out.joinpath(*old))
+def _top(task: Task, name: str) -> str:
+    """The output an output file belongs to: a translation's folder, or the image itself."""
+    depth = len(Path(task.file).parts)
+    return "/".join(name.split("/")[:depth]) if task.command == "translate" else name
+
+
+def _owns(task: Task, name: str) -> bool:
+    """Whether `name` is one of the outputs this task's file gets: for a translation a file
+    directly in `OUT/<file>/`, for a render `OUT/<file stem>.png` or `.npy`."""
+    parts = output_parts(name)
+    if parts is None:
+        return False
+    if task.command == "translate":
+        return "/".join(parts[:-1]) == task.file
+    stem = Path(task.file).with_suffix("").as_posix()
+    return name in (f"{stem}.png", f"{stem}.npy")
+
+
+def _without_output(task: Task, message: str) -> FileResult:
+    """The row of a file whose worker was stopped or died: what it had written is removed
+    (its recorded outputs, and its output if the worker had put one in place already), and
+    nothing is cached (the next run does it again)."""
+    _remove_outputs(task)
+    if task.output:
+        OutputCache(task.out).remove(_top(task, task.output), None)
+    return FileResult(task.file, ok=False, first_error=message)
 
 
 def _succeeded(
@@ -485,11 +518,10 @@ def _collect(
 
 
 def _crashed(task: Task) -> FileResult:
-    return FileResult(
-        task.file,
-        ok=False,
-        first_error="the worker process died while working on this file (a crash in the "
-        "OpenGL driver, or it was killed); the rest of the batch went on",
+    return _without_output(
+        task,
+        "the worker process died while working on this file (a crash in the OpenGL driver, "
+        "or it was killed); the rest of the batch went on",
     )
 
 

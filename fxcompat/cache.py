@@ -11,9 +11,18 @@ files, its model files (and a glTF's external buffers) and its textures. The pre
 again to find the includes, so an include added, removed or shadowed changes the key too.
 
 `OutputCache` keeps one entry per input file under `OUT/.fxcompat-cache/`, mirroring the input's
-path (`lab3/water.fx.json`): the key, the summary row of that run and the SHA-256 of every file
-it wrote. An entry is used only if its key matches and every output it lists is still there
-unchanged; it is written after the outputs, so a run killed in between redoes that file.
+path (`lab3/water.fx.json`): the key, the summary row of that run and the SHA-256 and size of
+every file it wrote. An entry is used only if its key matches and every output it lists is
+still there unchanged; it is written after the outputs, so a run killed in between redoes that
+file.
+
+An entry is data, never instructions: whoever can write to `OUT` can plant one, so `read`
+takes only an entry that is a regular file of at most `ENTRY_LIMIT` bytes and has exactly the
+form `store` writes (every field of its type, an ok row with outputs and a failed row with
+none, the row's outputs those the entry records), and each output name must be a plain
+relative path (`output_path`: no `..`, no absolute path, no backslash, no drive) that reaches
+its file through real folders, never a symbolic link. Anything else is as if there were no
+entry: the file is done again.
 """
 
 from __future__ import annotations
@@ -21,11 +30,15 @@ from __future__ import annotations
 import functools
 import hashlib
 import json
-from collections.abc import Iterable, Mapping, Sequence
+import os
+import re
+import stat
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from fxcompat.files import write_text_atomically
+from fxcompat.diagnostics import Code, FxError
+from fxcompat.files import remove_output, write_text_atomically
 from fxcompat.includes import IncludeRootArg
 from fxcompat.preprocess import files_read
 
@@ -33,7 +46,10 @@ if TYPE_CHECKING:  # scenes load the GL runtime's modules; translating needs non
     from fxcompat.scene_file import Scene
 
 CACHE_DIR = ".fxcompat-cache"
-ENTRY_VERSION = 1  # the entry format; an entry of another version is ignored
+ENTRY_VERSION = 2  # the entry format; an entry of another version is ignored
+ENTRY_LIMIT = 16 << 20  # bytes: no entry fxcompat writes comes near it (a row and digests)
+_DIGEST = re.compile(r"^[0-9a-f]{64}$")
+_DRIVE = re.compile(r"^[A-Za-z]:")
 
 Inputs = list[tuple[str, str]]  # (name, SHA-256 of its content), in the order read
 
@@ -106,6 +122,147 @@ def model_files(path: Path) -> list[Path]:
     return files
 
 
+# ---- paths under OUT --------------------------------------------------------------------------
+
+
+def output_parts(name: object) -> tuple[str, ...] | None:
+    """The folders and file name of `name` if it is a name fxcompat gives a file under `OUT`:
+    a POSIX path relative to it whose parts are real names (none empty, `.` or `..`), with no
+    backslash, NUL or drive letter; else None."""
+    if not isinstance(name, str) or not name or name.startswith("/") or _DRIVE.match(name):
+        return None
+    if "\\" in name or "\0" in name:
+        return None
+    parts = tuple(name.split("/"))
+    if any(part in ("", ".", "..") for part in parts):
+        return None
+    return parts
+
+
+def output_path(out: Path, name: object, *, make_folders: bool = False) -> Path:
+    """`OUT/name`, reached only through real folders: every folder on the way that is there
+    must be a folder and not a symbolic link (fxcompat makes none, so one is not fxcompat's and
+    may lead out of `OUT`). With `make_folders` the missing folders are made, one by one.
+
+    Raises:
+        FxError: (E0300) if `name` is not a plain relative name or a folder on the way is a
+            symbolic link or not a folder; OSError if a folder cannot be made.
+    """
+    parts = output_parts(name)
+    if parts is None:
+        raise FxError.at(Code.OPTION, f"{name!r} is not a file name under the output folder")
+    folder = out
+    for part in parts[:-1]:
+        folder = folder / part
+        try:
+            mode = os.lstat(folder).st_mode
+        except FileNotFoundError:
+            if not make_folders:
+                continue
+            os.mkdir(folder)
+            mode = os.lstat(folder).st_mode
+        if not stat.S_ISDIR(mode):
+            what = "a symbolic link" if stat.S_ISLNK(mode) else "not a folder"
+            raise FxError.at(
+                Code.OPTION,
+                f"{str(folder)!r} is {what}: fxcompat writes and reads under the output folder "
+                "only through real folders, so nothing is written there",
+            )
+    return out.joinpath(*parts)
+
+
+def read_regular(path: Path, limit: int) -> bytes | None:
+    """The bytes of `path` if it is a regular file (not a link, a FIFO or a device) of at most
+    `limit` bytes; else None. Opened without following a link and checked on the open file."""
+    flags = os.O_RDONLY | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_NONBLOCK", 0)
+    try:
+        handle = os.open(path, flags)
+    except OSError:
+        return None
+    with os.fdopen(handle, "rb") as file:
+        info = os.fstat(file.fileno())
+        if not stat.S_ISREG(info.st_mode) or info.st_size > limit:
+            return None
+        data = file.read(info.st_size + 1)
+    return data if len(data) == info.st_size else None  # else it changed as it was read
+
+
+# ---- the entries ------------------------------------------------------------------------------
+
+_ROW_TYPES: dict[str, tuple[type, ...]] = {
+    "file": (str,),
+    "ok": (bool,),
+    "cached": (bool,),
+    "techniques": (int,),
+    "passes": (int,),
+    "first_error": (str, type(None)),
+    "seconds": (int, float),
+    "outputs": (list,),
+    "diagnostics": (list,),
+    "result": (str,),
+}
+_DIAGNOSTIC_TYPES: dict[str, tuple[type, ...]] = {
+    "code": (str,),
+    "severity": (str,),
+    "file": (str, type(None)),
+    "line": (int, type(None)),
+    "col": (int, type(None)),
+    "message": (str,),
+}
+
+
+def _typed(data: object, types: Mapping[str, tuple[type, ...]]) -> bool:
+    """`data` is a dict with exactly the fields of `types`, each of its type (a bool is no
+    number here)."""
+    if not isinstance(data, dict) or set(data) != set(types):
+        return False
+    for name, allowed in types.items():
+        value = data[name]
+        if isinstance(value, bool) and bool not in allowed:
+            return False
+        if not isinstance(value, allowed):
+            return False
+    return True
+
+
+def _valid_outputs(outputs: object) -> bool:
+    """Output name -> {"sha256": 64 hex digits, "bytes": a size}, every name plain."""
+    if not isinstance(outputs, dict):
+        return False
+    for name, record in outputs.items():
+        if output_parts(name) is None or not isinstance(record, dict):
+            return False
+        if set(record) != {"sha256", "bytes"} or not isinstance(record["sha256"], str):
+            return False
+        size = record["bytes"]
+        if not _DIGEST.match(record["sha256"]) or isinstance(size, bool):
+            return False
+        if not isinstance(size, int) or size < 0:
+            return False
+    return True
+
+
+def valid_entry(entry: object, file: str) -> bool:
+    """`entry` has the form `OutputCache.store` writes for `file`: version, key, row and
+    outputs, every field of its type; an ok row lists outputs and a failed one none, and the
+    row's outputs are those the entry records."""
+    if not isinstance(entry, dict) or set(entry) != {"version", "key", "row", "outputs"}:
+        return False
+    if entry["version"] != ENTRY_VERSION or not isinstance(entry["key"], str):
+        return False
+    row, outputs = entry["row"], entry["outputs"]
+    if not _typed(row, _ROW_TYPES) or not _valid_outputs(outputs) or row["file"] != file:
+        return False
+    if row["techniques"] < 0 or row["passes"] < 0:
+        return False
+    if not all(_typed(d, _DIAGNOSTIC_TYPES) for d in row["diagnostics"]):
+        return False
+    listed = row["outputs"]
+    if len(listed) != len(outputs) or set(listed) != set(outputs):
+        return False
+    return bool(outputs) is row["ok"]
+
+
 class OutputCache:
     """The entries of one output folder, one per input file (named by its path under the
     input folder, POSIX style)."""
@@ -114,46 +271,77 @@ class OutputCache:
         self.out = out
         self.folder = out / CACHE_DIR
 
-    def entry_path(self, file: str) -> Path:
-        return self.folder / f"{file}.json"
+    def entry_name(self, file: str) -> str:
+        return f"{CACHE_DIR}/{file}.json"
 
     def read(self, file: str) -> dict[str, Any] | None:
-        """The entry of `file`, whatever its key; None if there is none or it is unreadable."""
+        """The entry of `file`, whatever its key; None if there is none, or it is not a regular
+        file, too large, unreadable, or not of the form `store` writes (`valid_entry`)."""
         try:
-            entry = json.loads(self.entry_path(file).read_text(encoding="utf-8"))
-        except (OSError, ValueError):
+            data = read_regular(output_path(self.out, self.entry_name(file)), ENTRY_LIMIT)
+            entry = json.loads(data) if data is not None else None
+        except (FxError, OSError, ValueError, RecursionError):  # a link on the way; not JSON
             return None
-        if not isinstance(entry, dict) or entry.get("version") != ENTRY_VERSION:
-            return None
-        return entry
+        return entry if valid_entry(entry, file) else None
 
-    def lookup(self, file: str, key: str) -> dict[str, Any] | None:
-        """The summary row recorded for `file` under `key`, if every output it wrote is still
-        there with the content it wrote; else None (the file must be redone)."""
+    def lookup(self, file: str, key: str, owns: Callable[[str], bool]) -> dict[str, Any] | None:
+        """The summary row recorded for `file` under `key`, if every output it wrote is one
+        that `owns` says is this file's and is still there, a regular file with the size and
+        content it had; else None (the file must be redone)."""
         entry = self.read(file)
-        if entry is None or entry.get("key") != key:
+        if entry is None or entry["key"] != key:
             return None
-        outputs = entry.get("outputs", {})
-        for name, digest in outputs.items():
-            try:
-                if sha256((self.out / name).read_bytes()) != digest:
-                    return None
-            except OSError:
+        for name, record in entry["outputs"].items():
+            if not owns(name) or self.digest(name, record["bytes"]) != record["sha256"]:
                 return None
         row: dict[str, Any] = entry["row"]
         return row
 
+    def digest(self, name: str, size: int) -> str | None:
+        """The SHA-256 of the output `name` if it is a regular file of `size` bytes reached
+        through real folders; else None."""
+        try:
+            data = read_regular(output_path(self.out, name), size)
+        except (FxError, OSError):
+            return None
+        return sha256(data) if data is not None and len(data) == size else None
+
     def store(self, file: str, key: str, row: Mapping[str, Any], outputs: Iterable[str]) -> None:
-        """Record `row` for `file` under `key`, with the digests of `outputs` (names under
-        the output folder) as they are now."""
-        digests = {name: sha256((self.out / name).read_bytes()) for name in outputs}
-        entry = {"version": ENTRY_VERSION, "key": key, "row": dict(row), "outputs": digests}
-        path = self.entry_path(file)
-        path.parent.mkdir(parents=True, exist_ok=True)
+        """Record `row` for `file` under `key`, with the size and SHA-256 of `outputs` (names
+        under the output folder) as they are now."""
+        records = {}
+        for name in outputs:
+            data = output_path(self.out, name).read_bytes()
+            records[name] = {"sha256": sha256(data), "bytes": len(data)}
+        entry = {"version": ENTRY_VERSION, "key": key, "row": dict(row), "outputs": records}
+        path = output_path(self.out, self.entry_name(file), make_folders=True)
         write_text_atomically(path, json.dumps(entry, indent=1, sort_keys=True) + "\n")
 
+    def remove(self, name: str, inside: set[str] | None) -> None:
+        """Remove the output `name` if it is a regular file or a real folder, reached through
+        real folders. A folder goes at once (renamed away, then deleted) if it holds only
+        regular files named in `inside` (None: any names); else only those of its files go,
+        and what fxcompat did not write stays."""
+        try:
+            path = output_path(self.out, name)
+            mode = os.lstat(path).st_mode
+        except (FxError, OSError):  # not there, or reached through a link: not ours to touch
+            return
+        if stat.S_ISREG(mode):
+            path.unlink()
+            return
+        if not stat.S_ISDIR(mode):
+            return
+        files = {e.name: e for e in os.scandir(path) if e.is_file(follow_symlinks=False)}
+        named = set(files) if inside is None else inside & set(files)
+        if len(files) == len(os.listdir(path)) and named == set(files):
+            remove_output(path)
+            return
+        for file in named:
+            os.unlink(files[file].path)
+
     def previous_outputs(self, file: str) -> list[str]:
-        """The outputs the last recorded run of `file` wrote (to remove when it now fails)."""
+        """The outputs the last recorded run of `file` wrote (to remove when it now fails):
+        those of a valid entry only, every name plain."""
         entry = self.read(file)
-        outputs = entry.get("outputs", {}) if entry else {}
-        return list(outputs) if isinstance(outputs, dict) else []
+        return list(entry["outputs"]) if entry else []
