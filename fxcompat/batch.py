@@ -15,8 +15,9 @@ under `OUT` (never a symbolic link): a translation as the folder `OUT/<path>/` (
 gets no output (what its last recorded run wrote is removed) and its summary row names the
 first error; it never stops the batch, and neither does a worker that dies.
 
-Results are cached in `OUT/.fxcompat-cache` (see `fxcompat.cache`): a rerun redoes only what
-changed or is missing, and `force` ignores the cache. Progress is a bar on a terminal and one
+One batch works in an `OUT` at a time (`fxcompat.cache.lock`; a second is refused). Results
+are cached in `OUT/.fxcompat-cache` (see `fxcompat.cache`): a rerun redoes only what changed
+or is missing, and `force` ignores the cache. Progress is a bar on a terminal and one
 line per file otherwise; the summary table (file, techniques, passes, result, first error,
 time) is printed and written as `OUT/summary.json` and `OUT/summary.md`.
 """
@@ -41,6 +42,7 @@ from fxcompat.cache import (
     OutputCache,
     cache_key,
     effect_inputs,
+    lock,
     output_parts,
     output_path,
     scene_inputs,
@@ -589,7 +591,9 @@ def run_batch(
     and `out/summary.md`.
 
     Raises:
-        FxError: if `root` is not a folder or holds no such file, or `out` cannot be made.
+        FxError: if `root` is not a folder or holds no such file, `out` cannot be made or
+            written to, another batch works in `out` (`fxcompat.cache.lock`), or the summary
+            cannot be written.
         KeyboardInterrupt: when interrupted; what was finished stays finished and cached.
     """
     files = batch_files(command, root, out) if files is None else files
@@ -606,9 +610,26 @@ def run_batch(
         raise FxError.at(
             Code.OPTION, f"cannot make the output folder {str(out)!r}: {reason}"
         ) from None
+    _summaries_can_go(out, "nothing was done")  # said now, not after all the work
+    with lock(out):  # no other batch writes here now: what is half-written was a killed one's
+        return _run_locked(command, root, out, options, jobs, on_result or _ignore, files)
+
+
+def _ignore(index: int, row: FileResult) -> None:
+    pass
+
+
+def _run_locked(
+    command: str,
+    root: Path,
+    out: Path,
+    options: Options,
+    jobs: int,
+    report: Callable[[int, FileResult], None],
+    files: Sequence[str],
+) -> Batch:
     remove_temporaries(out)  # what a killed run was writing
     start = time.perf_counter()
-    report = on_result or (lambda index, row: None)
     rows: dict[int, FileResult] = {}
     todo: list[int] = []  # the index in `files` of each task handed to the pool
 
@@ -635,10 +656,45 @@ def run_batch(
     return batch
 
 
+SUMMARIES = ("summary.json", "summary.md")
+
+
 def write_summaries(batch: Batch) -> None:
-    text = json.dumps(summary_json(batch), indent=2) + "\n"
-    write_text_atomically(batch.out / "summary.json", text)
-    write_text_atomically(batch.out / "summary.md", summary_markdown(batch))
+    """Write `OUT/summary.json` and `OUT/summary.md`, both or neither (each whole).
+
+    Raises:
+        FxError: (E0300) if either cannot be written (a read-only or full folder, a folder of
+            that name), saying that the files' outputs are written and cached all the same.
+    """
+    texts = [json.dumps(summary_json(batch), indent=2) + "\n", summary_markdown(batch)]
+    written: list[Path] = []
+    _summaries_can_go(batch.out, _DONE)
+    try:
+        for name, text in zip(SUMMARIES, texts, strict=True):
+            write_text_atomically(batch.out / name, text)
+            written.append(batch.out / name)
+    except OSError as exc:
+        for path in written:  # the pair is whole or not there
+            path.unlink(missing_ok=True)
+        raise FxError.at(
+            Code.OPTION, _unwritten(batch.out / SUMMARIES[len(written)], exc.strerror or str(exc))
+        ) from None
+
+
+_DONE = "the files' outputs that were written are whole and cached; the summary is not written"
+
+
+def _summaries_can_go(out: Path, then: str) -> None:
+    """FxError unless each summary's place is free or a regular file (a folder or a link
+    there is not a summary to replace); `then` says what that leaves."""
+    for name in SUMMARIES:
+        path = out / name
+        if path.is_symlink() or (path.exists() and not path.is_file()):
+            raise FxError.at(Code.OPTION, _unwritten(path, "it is not a regular file", then))
+
+
+def _unwritten(path: Path, reason: str, then: str = _DONE) -> str:
+    return f"cannot write the batch summary {str(path)!r}: {reason}; {then}"
 
 
 def totals(batch: Batch) -> dict[str, int]:

@@ -22,18 +22,20 @@ form `store` writes (every field of its type, an ok row with outputs and a faile
 none, the row's outputs those the entry records), and each output name must be a plain
 relative path (`output_path`: no `..`, no absolute path, no backslash, no drive) that reaches
 its file through real folders, never a symbolic link. Anything else is as if there were no
-entry: the file is done again.
+entry: the file is done again. `lock` keeps a second batch out of the same `OUT`.
 """
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import hashlib
 import json
 import os
 import re
 import stat
-from collections.abc import Callable, Iterable, Mapping, Sequence
+import sys
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -46,6 +48,7 @@ if TYPE_CHECKING:  # scenes load the GL runtime's modules; translating needs non
     from fxcompat.scene_file import Scene
 
 CACHE_DIR = ".fxcompat-cache"
+LOCK_FILE = "lock"  # under CACHE_DIR: held (flock) by the batch writing to OUT
 ENTRY_VERSION = 2  # the entry format; an entry of another version is ignored
 ENTRY_LIMIT = 16 << 20  # bytes: no entry fxcompat writes comes near it (a row and digests)
 _DIGEST = re.compile(r"^[0-9a-f]{64}$")
@@ -345,3 +348,66 @@ class OutputCache:
         those of a valid entry only, every name plain."""
         entry = self.read(file)
         return list(entry["outputs"]) if entry else []
+
+
+# ---- one batch at a time ----------------------------------------------------------------------
+
+
+@contextlib.contextmanager
+def lock(out: Path) -> Iterator[None]:
+    """Hold `OUT/.fxcompat-cache/lock` while the body runs, so that no second batch works in
+    `OUT` at the same time (each would sweep the other's temporary files and race on the
+    same outputs). A second batch is refused at once, not queued: a grader that started two
+    runs into one folder has made a mistake that waiting would hide. The lock is the
+    operating system's (flock), so a killed batch holds it no longer; the file stays.
+
+    Raises:
+        FxError: (E0300) if another batch holds the lock, or the lock cannot be made (a
+            read-only or full output folder).
+    """
+    try:
+        path = output_path(out, f"{CACHE_DIR}/{LOCK_FILE}", make_folders=True)
+        handle = os.open(path, os.O_RDWR | os.O_CREAT | getattr(os, "O_NOFOLLOW", 0), 0o666)
+    except OSError as exc:
+        raise _unwritable(out, exc) from None
+    try:
+        if not _try_lock(handle):
+            holder = os.read(handle, 32).decode("ascii", "replace").strip()
+            who = f" (process {holder})" if holder.isdigit() else ""
+            raise FxError.at(
+                Code.OPTION,
+                f"another fxcompat batch{who} is working in the output folder {str(out)!r}; "
+                "wait for it to finish, or give another -o folder",
+            )
+        try:
+            os.ftruncate(handle, 0)
+            os.write(handle, f"{os.getpid()}\n".encode("ascii"))
+        except OSError as exc:
+            raise _unwritable(out, exc) from None
+        yield
+    finally:
+        os.close(handle)  # releases the lock
+
+
+def _try_lock(handle: int) -> bool:
+    """Take the lock on the open file `handle` without waiting; False if another holds it."""
+    if sys.platform == "win32":
+        import msvcrt
+
+        try:
+            msvcrt.locking(handle, msvcrt.LK_NBLCK, 1)
+        except OSError:
+            return False
+        return True
+    import fcntl
+
+    try:
+        fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        return False
+    return True
+
+
+def _unwritable(out: Path, exc: OSError) -> FxError:
+    reason = exc.strerror or str(exc)
+    return FxError.at(Code.OPTION, f"cannot write to the output folder {str(out)!r}: {reason}")
