@@ -4,16 +4,17 @@
 Every `.fx` file (translate) or `.toml` scene (render) under the folder is one task; hidden
 files and folders and the output folder are skipped. This process prepares each task (finds
 its includes, hashes its inputs, reads its cache entry: `prepare`) and hands what is not
-cached to `--jobs` worker processes (`run_tasks`; with one job it works itself), each
-resolving includes from the file's own folder and the `-I` directories, inside the include
-root (the folder given, unless `--include-root` or a scene's `include_root` names another; see
-`fxcompat.includes`). Workers come from a fork server started before any GL context exists, so
-each worker makes its own context on its first scene; none is ever shared across a fork. A
-worker writes its task's outputs, each whole or not at all and only through real folders
-under `OUT` (never a symbolic link): a translation as the folder `OUT/<path>/` (the files of
-`fxcompat translate FX -o`), a render as `OUT/<path>.png` (or `.npy`). A file that fails
-gets no output (what its last recorded run wrote is removed) and its summary row names the
-first error; it never stops the batch, and neither does a worker that dies.
+cached to `--jobs` worker processes (`run_tasks`, `fxcompat.pool`; with one job it works
+itself), each resolving includes from the file's own folder and the `-I` directories, inside
+the include root (the folder given, unless `--include-root` or a scene's `include_root` names
+another; see `fxcompat.includes`). Workers come from a fork server started before any GL
+context exists, so each worker makes its own context on its first scene; none is ever shared
+across a fork. A worker writes its task's outputs, each whole or not at all and only through
+real folders under `OUT` (never a symbolic link): a translation as the folder `OUT/<path>/`
+(the files of `fxcompat translate FX -o`), a render as `OUT/<path>.png` (or `.npy`). A file
+that fails gets no output (what its last recorded run wrote is removed) and its summary row
+names the first error; it never stops the batch, and neither does a worker that dies or runs
+past the time limit (`--timeout`, `Options.timeout`).
 
 One batch works in an `OUT` at a time (`fxcompat.cache.lock`; a second is refused). Results
 are cached in `OUT/.fxcompat-cache` (see `fxcompat.cache`): a rerun redoes only what changed
@@ -25,18 +26,16 @@ time) is printed and written as `OUT/summary.json` and `OUT/summary.md`.
 from __future__ import annotations
 
 import json
-import multiprocessing
 import os
 import signal
 import sys
 import time
-from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence, Sized
-from concurrent.futures import Future, ProcessPoolExecutor, as_completed
-from concurrent.futures.process import BrokenProcessPool
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import IO, Any, TypeVar
 
+from fxcompat import pool
 from fxcompat.cache import (
     Inputs,
     OutputCache,
@@ -62,6 +61,7 @@ T = TypeVar("T")
 R = TypeVar("R")
 
 ERROR_WIDTH = 72  # first-error column of the printed table; the files keep the whole line
+TIMEOUT = 300.0  # seconds a file may take by default: generous, for a slow render on a busy machine
 
 # ---- tasks and their results ------------------------------------------------------------------
 
@@ -70,13 +70,15 @@ ERROR_WIDTH = 72  # first-error column of the printed table; the files keep the 
 class Options:
     # What every task of a batch shares: preprocessor defines, include directories and the
     # include root (-D, -I, --include-root; scenes bring their own; no root: the folder given),
-    # the D3D9 half-pixel offset, and whether to ignore the cache.
+    # the D3D9 half-pixel offset, whether to ignore the cache, and the seconds a file may take
+    # (--timeout; None: no limit).
     defines: Mapping[str, str] = field(default_factory=dict)
     include_dirs: tuple[Path, ...] = ()
     include_root: Path | None = None
     half_pixel_offset: bool = False
     force: bool = False
     warnings: WarningPolicy = field(default_factory=WarningPolicy)  # -W: which fail a file
+    timeout: float | None = TIMEOUT
 
     def key_options(self, command: str) -> dict[str, Any]:
         """The options that change a task's output, as the cache key holds them."""
@@ -401,122 +403,32 @@ def default_jobs() -> int:
     return max(1, os.cpu_count() or 1)
 
 
-def _pool_context() -> Any:
-    """A fork server where there is one (workers fork from a clean process that has imported
-    fxcompat and made no GL context), else spawn; never a fork of this process."""
-    if "forkserver" in multiprocessing.get_all_start_methods():
-        context = multiprocessing.get_context("forkserver")
-        context.set_forkserver_preload(["fxcompat.batch", "fxcompat.checking"])
-        return context
-    return multiprocessing.get_context("spawn")
-
-
 def run_tasks(
     function: Callable[[T], R],
     tasks: Iterable[T],
     jobs: int,
     crashed: Callable[[T], R],
     on_result: Callable[[int, R], None] | None = None,
+    *,
+    timeout: float | None = None,
+    timed_out: Callable[[T], R] | None = None,
 ) -> list[R]:
-    """`function` of every task, in task order, on `jobs` worker processes (in this process
-    for one job or one task). `on_result(index, result)` is called as each one finishes.
-    `tasks` is consumed lazily: each is handed to a worker as soon as it is taken, so the
-    caller can still be preparing the next ones, and no worker starts if there is none.
-
-    A worker that dies takes its files down with it; they are done again, one at a time in a
-    fresh pool, and the one that kills a worker then gets `crashed(task)`. On Ctrl-C
-    (KeyboardInterrupt) no new task starts, the running ones finish, and it is re-raised.
-    `function` must be a module-level function and tasks and results picklable; as with any
-    pool that does not fork, a script that calls this must guard its entry point with
-    `if __name__ == "__main__":`.
+    """`fxcompat.pool.run_tasks` on workers set up for batch work (`_start_worker`): Ctrl-C
+    goes to this process alone, and a scene's GL context is the worker's own.
 
     Raises:
         FxError: if no worker process can be started at all.
     """
-    report = on_result or (lambda index, result: None)
-    if jobs <= 1 or (isinstance(tasks, Sized) and len(tasks) <= 1):
-        done = []
-        for index, task in enumerate(tasks):
-            done.append(function(task))
-            report(index, done[-1])
-        return done
-    results: dict[int, R] = {}
-    taken: list[T] = []
-    pending = _pool_round(function, _numbered(tasks, taken), jobs, False, results, report)
-    while pending:  # after a worker died: one at a time, to find the file that kills it
-        numbered = ((index, taken[index]) for index in pending)
-        pending = _pool_round(function, numbered, 1, True, results, report)
-        if pending:
-            results[pending[0]] = crashed(taken[pending[0]])
-            report(pending[0], results[pending[0]])
-            pending = pending[1:]
-    return [results[i] for i in range(len(taken))]
-
-
-def _numbered(tasks: Iterable[T], taken: list[T]) -> Iterator[tuple[int, T]]:
-    """(index, task) for each task, kept in `taken` as it is taken."""
-    for task in tasks:
-        taken.append(task)
-        yield len(taken) - 1, task
-
-
-def _pool_round(
-    function: Callable[[T], R],
-    numbered: Iterable[tuple[int, T]],
-    workers: int,
-    one_at_a_time: bool,
-    results: dict[int, R],
-    report: Callable[[int, R], None],
-) -> list[int]:
-    """Run the numbered tasks on a new pool; returns those left undone because a worker died.
-    One at a time, the pool is first checked to start at all (else FxError)."""
-    pool = ProcessPoolExecutor(workers, mp_context=_pool_context(), initializer=_start_worker)
-    left: list[int] = []
-    try:
-        if one_at_a_time:
-            _check_pool_starts(pool)
-            order = list(numbered)
-            for position, (index, task) in enumerate(order):
-                if not _collect(pool.submit(function, task), index, results, report):
-                    left = [i for i, _ in order[position:]]
-                    break
-        else:
-            futures = {pool.submit(function, task): index for index, task in numbered}
-            for future in as_completed(futures):
-                if not _collect(future, futures[future], results, report):
-                    left.append(futures[future])
-    except BaseException:
-        pool.shutdown(wait=True, cancel_futures=True)
-        raise
-    pool.shutdown(wait=True, cancel_futures=True)
-    return sorted(left)
-
-
-def _nothing() -> None:
-    """A task that does nothing: does a worker start at all?"""
-
-
-def _check_pool_starts(pool: ProcessPoolExecutor) -> None:
-    try:
-        pool.submit(_nothing).result()
-    except BrokenProcessPool:
-        raise FxError.at(
-            Code.OPTION,
-            "the worker processes die as they start (see the messages above); "
-            "run with --jobs 1 to work in this process",
-        ) from None
-
-
-def _collect(
-    future: Future[R], index: int, results: dict[int, R], report: Callable[[int, R], None]
-) -> bool:
-    """Record a finished future's result; False if its worker died first."""
-    try:
-        results[index] = future.result()
-    except BrokenProcessPool:
-        return False
-    report(index, results[index])
-    return True
+    return pool.run_tasks(
+        function,
+        tasks,
+        jobs,
+        crashed,
+        on_result,
+        initializer=_start_worker,
+        timeout=timeout,
+        timed_out=timed_out,
+    )
 
 
 def _crashed(task: Task) -> FileResult:
@@ -524,6 +436,15 @@ def _crashed(task: Task) -> FileResult:
         task,
         "the worker process died while working on this file (a crash in the OpenGL driver, "
         "or it was killed); the rest of the batch went on",
+    )
+
+
+def _timed_out(task: Task) -> FileResult:
+    return _without_output(
+        task,
+        f"error {Code.OPTION}: timed out: the file was still being worked on after "
+        f"{task.options.timeout:g} s (--timeout), so its worker was stopped; the rest of the "
+        "batch went on",
     )
 
 
@@ -647,7 +568,9 @@ def _run_locked(
         report(todo[position], row)
 
     workers = min(jobs, len(files))
-    results = run_tasks(run_task, prepared(), workers, _crashed, done)
+    results = run_tasks(
+        run_task, prepared(), workers, _crashed, done, timeout=options.timeout, timed_out=_timed_out
+    )
     rows.update(zip(todo, results, strict=True))
     remove_temporaries(out)  # what workers killed with a dead one were writing
     ordered = tuple(rows[i] for i in range(len(files)))

@@ -13,6 +13,7 @@ Files are checked in the pool of `fxcompat.batch`, one file per task, in input o
 
 from __future__ import annotations
 
+import functools
 import json
 import sys
 from collections.abc import Mapping, Sequence
@@ -20,7 +21,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from fxcompat.batch import default_jobs, find_files, run_tasks
+from fxcompat.batch import TIMEOUT, default_jobs, find_files, run_tasks
 from fxcompat.compiler import compile_effect
 from fxcompat.diagnostics import (
     Code,
@@ -163,6 +164,14 @@ def _crashed(task: CheckTask) -> FileCheck:
     return _result(task, [Diagnostic(Severity.ERROR, Code.DRIVER, message)])
 
 
+def _timed_out(task: CheckTask, seconds: float) -> FileCheck:
+    message = (
+        f"timed out: the file was still being checked after {seconds:g} s (--timeout), so "
+        "its worker was stopped; the other files were checked"
+    )
+    return _result(task, [Diagnostic(Severity.ERROR, Code.OPTION, message)])
+
+
 def effect_paths(paths: Sequence[Path]) -> list[Path]:
     """The effects `check` is given: each file as it is, each folder's `.fx` files."""
     return [effect for effect, _ in _effects_and_folders(paths)]
@@ -199,9 +208,11 @@ def check_paths(
     jobs: int | None = None,
     warnings: WarningPolicy | None = None,
     include_root: Path | None = None,
+    timeout: float | None = TIMEOUT,
 ) -> list[FileCheck]:
     """Check every effect of `paths` (files, or folders of `.fx` files), in order; `warnings`
-    says which warnings are dropped or count as errors (`-W`). Each effect's includes are
+    says which warnings are dropped or count as errors (`-W`); a file still being checked
+    after `timeout` seconds (None: no limit) fails, the others go on. Each effect's includes are
     confined to `include_root`, else to the folder it was found in, else to the current folder
     when it is under it, else to its own folder (`fxcompat.includes.find_include_root`)."""
     policy = warnings or WarningPolicy()
@@ -210,7 +221,14 @@ def check_paths(
         CheckTask(effect, *options, *_root(effect, include_root, folder))
         for effect, folder in _effects_and_folders(paths)
     ]
-    return run_tasks(check_file, tasks, jobs or default_jobs(), _crashed)
+    return run_tasks(
+        check_file,
+        tasks,
+        jobs or default_jobs(),
+        _crashed,
+        timeout=timeout,
+        timed_out=functools.partial(_timed_out, seconds=timeout or 0.0),
+    )
 
 
 # ---- what the command prints ------------------------------------------------------------------
@@ -293,10 +311,11 @@ def run_check(
     warnings: WarningPolicy | None = None,
     quiet: bool = False,
     include_root: Path | None = None,
+    timeout: float | None = TIMEOUT,
 ) -> int:
     """The `check` command: the report on stdout, the GL note on stderr; 0 if clean, else 1.
     With `quiet` only the files with errors are reported, and no totals."""
-    checks = check_paths(paths, defines, include_dirs, jobs, warnings, include_root)
+    checks = check_paths(paths, defines, include_dirs, jobs, warnings, include_root, timeout)
     why = next((c.gl_error for c in checks if c.gl_error), None)
     if why is not None and not quiet:
         print(

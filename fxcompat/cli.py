@@ -13,6 +13,7 @@ their arguments. It imports the stages a command uses when that command runs, so
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 import time
 from collections.abc import Callable, Sequence
@@ -397,6 +398,7 @@ def _check_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--json", action="store_true", help="print one JSON object instead")
     parser.add_argument("--jobs", type=_positive, metavar="N", help=_JOBS_HELP)
+    parser.add_argument("--timeout", type=_seconds, metavar="SECONDS", help=_TIMEOUT_HELP)
     parser.set_defaults(handler=run_check)
 
 
@@ -409,6 +411,9 @@ def _add_half_pixel_argument(parser: argparse.ArgumentParser) -> None:
 
 
 _JOBS_HELP = "worker processes (default: one per core; 1 works in this process)"
+_TIMEOUT_HELP = (
+    "the seconds one file may take; a file still working then fails, the rest go on (default: 300)"
+)
 
 
 def _add_batch_arguments(parser: argparse.ArgumentParser) -> None:
@@ -416,6 +421,19 @@ def _add_batch_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--force", action="store_true", help="with a folder: redo every file, ignoring the cache"
     )
+    parser.add_argument(
+        "--timeout", type=_seconds, metavar="SECONDS", help=f"with a folder: {_TIMEOUT_HELP}"
+    )
+
+
+def _seconds(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        value = math.nan
+    if not (0 < value < math.inf):
+        raise argparse.ArgumentTypeError(f"expected a number of seconds above 0, not {text!r}")
+    return value
 
 
 def _positive(text: str) -> int:
@@ -482,8 +500,8 @@ def require_input(path: Path, what: str) -> None:
 
 
 def _folder_only(args: argparse.Namespace) -> None:
-    """--jobs and --force mean something only for a folder."""
-    flags = [flag for flag in ("jobs", "force") if getattr(args, flag)]
+    """--jobs, --force and --timeout mean something only for a folder."""
+    flags = [flag for flag in ("jobs", "force", "timeout") if getattr(args, flag)]
     if flags:
         shown = " and ".join(f"--{flag}" for flag in flags)
         verb = "applies" if len(flags) == 1 else "apply"
@@ -492,7 +510,7 @@ def _folder_only(args: argparse.Namespace) -> None:
 
 
 def _run_folder(command: str, args: argparse.Namespace, reporter: Reporter) -> int:
-    from fxcompat.batch import Options, run_folder
+    from fxcompat.batch import TIMEOUT, Options, run_folder
 
     if args.output is None:
         raise FxError.at(Code.OPTION, f"{command} of a folder needs -o OUT, the folder to write to")
@@ -503,6 +521,7 @@ def _run_folder(command: str, args: argparse.Namespace, reporter: Reporter) -> i
         half_pixel_offset=args.d3d9_half_pixel,
         force=args.force,
         warnings=reporter.policy,
+        timeout=args.timeout or TIMEOUT,
     )
     return run_folder(command, args.effect, args.output, options, args.jobs, reporter.quiet)
 
@@ -606,6 +625,7 @@ def pass_uses(translation: Translation) -> dict[tuple[str, str], PassUse]:
 
 
 def run_check(args: argparse.Namespace) -> int:
+    from fxcompat.batch import TIMEOUT
     from fxcompat.checking import run_check as check
 
     reporter = Reporter.of(args)
@@ -621,6 +641,7 @@ def run_check(args: argparse.Namespace) -> int:
         warnings=reporter.policy,
         quiet=reporter.quiet,
         include_root=args.include_root,
+        timeout=args.timeout or TIMEOUT,
     )
 
 
