@@ -52,7 +52,8 @@ LOCK_FILE = "lock"  # under CACHE_DIR: held (flock) by the batch writing to OUT
 ENTRY_VERSION = 2  # the entry format; an entry of another version is ignored
 ENTRY_LIMIT = 16 << 20  # bytes: no entry fxcompat writes comes near it (a row and digests)
 _DIGEST = re.compile(r"^[0-9a-f]{64}$")
-_DRIVE = re.compile(r"^[A-Za-z]:")
+# A drive (`C:x`) is a way out of OUT only where there are drives; elsewhere `a:b.fx` is a name.
+_DRIVE = re.compile(r"^[A-Za-z]:" if os.name == "nt" else r"(?!)")
 
 Inputs = list[tuple[str, str]]  # (name, SHA-256 of its content), in the order read
 
@@ -131,7 +132,7 @@ def model_files(path: Path) -> list[Path]:
 def output_parts(name: object) -> tuple[str, ...] | None:
     """The folders and file name of `name` if it is a name fxcompat gives a file under `OUT`:
     a POSIX path relative to it whose parts are real names (none empty, `.` or `..`), with no
-    backslash, NUL or drive letter; else None."""
+    backslash (a separator on Windows) or NUL, nor a drive letter on Windows; else None."""
     if not isinstance(name, str) or not name or name.startswith("/") or _DRIVE.match(name):
         return None
     if "\\" in name or "\0" in name:

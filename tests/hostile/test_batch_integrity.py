@@ -148,6 +148,14 @@ def test_a_planted_entry_naming_outputs_outside_out_removes_nothing(
     assert [rows[f]["result"] for f in ("broken.fx", "a/b/broken.fx")] == ["error", "error"]
 
 
+@pytest.mark.skipif(os.name == "nt", reason="there `c:` is a drive, and no file name")
+def test_a_name_that_only_looks_like_a_drive_is_written_as_any_other(grader: Path) -> None:
+    (grader / "course" / "c:olon.fx").write_text(FLAT, encoding="utf-8")
+    handled(translate(grader))  # (broken.fx fails)
+    assert summary(grader)["c:olon.fx"]["result"] == "ok"
+    assert (grader / "grader" / "out" / "c:olon.fx" / "Flat.P0.vert").is_file()
+
+
 @pytest.mark.parametrize("target", ["victim/x", "/dev/zero"])
 def test_a_planted_entry_naming_absolute_outputs_is_not_read_or_trusted(
     grader: Path, target: str
