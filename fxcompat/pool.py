@@ -5,9 +5,10 @@ under a time limit, and gives the results in task order.
 Its own small pool rather than `concurrent.futures.ProcessPoolExecutor`, because that one
 cannot lose a single worker: one killed (past its time limit, or by a crash in the driver)
 breaks the whole pool and fails every task in flight with it. Here each worker has its own
-pipe and the batch process knows which task each one runs, so a worker that dies fails its
-own task only (`crashed`), one that runs past the limit is killed and fails its own task
-(`timed_out`), and either is replaced by a fresh worker for the tasks still to do.
+pipe and the batch process knows which task each one runs, so a worker that dies takes only
+its own task with it (tried once more, then `crashed`), one that runs past the limit is
+killed and fails its own task (`timed_out`), and either is replaced by a fresh worker for the
+tasks still to do.
 
 Workers come from a fork server where there is one (forked from a clean process that has
 imported fxcompat and made no GL context), else they are spawned; never a fork of the batch
@@ -66,8 +67,9 @@ def run_tasks(
     `tasks` is consumed lazily: a task is taken when a worker is free for it, so the caller
     can still be preparing the next ones, and no worker starts if there is none.
 
-    A task whose worker dies gets `crashed(task)`; one still running `timeout` seconds after
-    it started gets `timed_out(task)` (default: `crashed`), its worker killed. Either way the
+    A task whose worker dies is tried once more on a fresh worker, and gets `crashed(task)`
+    if that one dies too; one still running `timeout` seconds after it started gets
+    `timed_out(task)` (default: `crashed`), its worker killed. Either way the
     other tasks go on, on a fresh worker where needed. On Ctrl-C (KeyboardInterrupt), or
     an exception from `function` or `on_result`, no new task starts, the running ones finish
     (within their time limit), and it is re-raised. `function` and `initializer` must be
@@ -230,6 +232,9 @@ class _Pool:
         self.timeout = math.inf if timeout is None else timeout
         self.context = _context()
         self.workers: list[_Worker] = []
+        self.again: list[tuple[int, Any]] = []  # tasks whose worker died, to try once more
+        self.retried: set[int] = set()  # the indices of those
+        self.failed_starts = 0  # workers in a row that died before they were ready
 
     def start(self) -> None:
         ours, theirs = self.context.Pipe()
@@ -259,14 +264,18 @@ class _Pool:
 
         following = next(numbered, None)
         try:
-            while following is not None or self.busy():
+            while following is not None or self.again or self.busy():
+                pending = self.again[0] if self.again else following
                 idle = [w for w in self.workers if w.ready and w.index is None]
-                if following is not None and idle:
-                    if self.give(idle[0], *following):
-                        taken += 1
-                        following = next(numbered, None)
+                if pending is not None and idle:
+                    if self.give(idle[0], *pending):
+                        if self.again:
+                            self.again.pop(0)
+                        else:
+                            taken += 1
+                            following = next(numbered, None)
                     continue
-                if following is not None and len(self.workers) < self.jobs:
+                if pending is not None and len(self.workers) < self.jobs:
                     if not any(not w.ready for w in self.workers):
                         self.start()
                 self.wait(finish, crashed, timed_out)
@@ -319,13 +328,16 @@ class _Pool:
     def hear(
         self, worker: _Worker, finish: Callable[[_Worker, Any], None], crashed: Callable[[Any], Any]
     ) -> None:
-        """Take what `worker` sent; if it died, fail its task (or, before it was ever ready,
-        the whole pool: workers that cannot start are the environment's fault)."""
+        """Take what `worker` sent. If it died, its task is tried once more on a fresh worker
+        and fails (`crashed`) when that one dies too (a worker killed by memory pressure from
+        elsewhere is not the file's fault); two workers in a row that die before they are
+        ready fail the whole pool: workers that cannot start are the environment's fault."""
         try:
             while worker.conn.poll(0):
                 message = worker.conn.recv()
                 if message == _READY:
                     worker.ready = True
+                    self.failed_starts = 0
                     continue
                 kind, value = message
                 if kind == "raised":
@@ -336,15 +348,20 @@ class _Pool:
                 return
         except (EOFError, OSError):
             pass
-        task, started = worker.task, worker.ready
+        index, task = worker.index, worker.task
         self.remove(worker)
-        if not started:
-            raise FxError.at(
-                Code.OPTION,
-                "the worker processes die as they start (see the messages above); "
-                "run with --jobs 1 to work in this process",
-            )
-        if worker.index is not None:
+        if not worker.ready:
+            self.failed_starts += 1
+            if self.failed_starts >= 2:
+                raise FxError.at(
+                    Code.OPTION,
+                    "the worker processes die as they start (see the messages above); "
+                    "run with --jobs 1 to work in this process",
+                )
+        elif index is not None and index not in self.retried:
+            self.retried.add(index)
+            self.again.append((index, task))
+        elif index is not None:
             finish(worker, crashed(task))
 
     def remove(self, worker: _Worker) -> None:

@@ -405,6 +405,22 @@ def test_a_task_past_its_time_limit_fails_alone_and_its_worker_is_replaced(jobs:
     assert results == [-2 if n in (0, 1) else n * n for n in tasks]
 
 
+def die_once(marker: Path) -> str:
+    """A pool task whose first worker is killed from outside (as by the out-of-memory killer
+    under another program's pressure); done again, it succeeds."""
+    if not marker.exists():
+        marker.touch()
+        os.kill(os.getpid(), signal.SIGKILL)
+    return marker.name
+
+
+def test_a_file_whose_worker_is_killed_once_is_done_again_on_a_fresh_one(tmp_path: Path) -> None:
+    tasks = [tmp_path / "a", tmp_path / "b", tmp_path / "c"]
+    tasks[1].touch()  # b's worker is not killed
+    results = batch.run_tasks(die_once, tasks, 2, crashed=lambda marker: "crashed")
+    assert results == ["a", "b", "c"]
+
+
 SLOW_PS = """float4x4 WorldViewProjection;
 float Scale = 1.0;
 
