@@ -163,8 +163,9 @@ def output_path(out: Path, name: object, *, make_folders: bool = False) -> Path:
         except FileNotFoundError:
             if not make_folders:
                 continue
-            os.mkdir(folder)
-            mode = os.lstat(folder).st_mode
+            with contextlib.suppress(FileExistsError):  # another worker made it just now
+                os.mkdir(folder)
+            mode = os.lstat(folder).st_mode  # and what is there now must be a real folder
         if not stat.S_ISDIR(mode):
             what = "a symbolic link" if stat.S_ISLNK(mode) else "not a folder"
             raise FxError.at(
