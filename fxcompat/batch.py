@@ -4,19 +4,21 @@
 Every `.fx` file (translate) or `.toml` scene (render) under the folder is one task; hidden
 files and folders and the output folder are skipped. This process prepares each task (finds
 its includes, hashes its inputs, reads its cache entry: `prepare`) and hands what is not
-cached to `--jobs` worker processes (`run_tasks`; with one job it works itself), each
-resolving includes from the file's own folder and the `-I` directories, inside the include
-root (the folder given, unless `--include-root` or a scene's `include_root` names another; see
-`fxcompat.includes`). Workers come from a fork server started before any GL context exists, so
-each worker makes its own context on its first scene; none is ever shared across a fork. A
-worker writes its task's outputs, each whole or not at all: a translation as the folder
-`OUT/<path>/` (the files of `fxcompat translate FX -o`), a render as `OUT/<path>.png` (or
-`.npy`). A file that fails gets no output (what its last recorded run wrote is removed) and its
-summary row names the first error; it never stops the batch, and neither does a worker that
-dies.
+cached to `--jobs` worker processes (`run_tasks`, `fxcompat.pool`; with one job it works
+itself), each resolving includes from the file's own folder and the `-I` directories, inside
+the include root (the folder given, unless `--include-root` or a scene's `include_root` names
+another; see `fxcompat.includes`). Workers come from a fork server started before any GL
+context exists, so each worker makes its own context on its first scene; none is ever shared
+across a fork. A worker writes its task's outputs, each whole or not at all and only through
+real folders under `OUT` (never a symbolic link): a translation as the folder `OUT/<path>/`
+(the files of `fxcompat translate FX -o`), a render as `OUT/<path>.png` (or `.npy`). A file
+that fails gets no output (what its last recorded run wrote is removed) and its summary row
+names the first error; it never stops the batch, and neither does a worker that dies or runs
+past the time limit (`--timeout`, `Options.timeout`).
 
-Results are cached in `OUT/.fxcompat-cache` (see `fxcompat.cache`): a rerun redoes only what
-changed or is missing, and `force` ignores the cache. Progress is a bar on a terminal and one
+One batch works in an `OUT` at a time (`fxcompat.cache.lock`; a second is refused). Results
+are cached in `OUT/.fxcompat-cache` (see `fxcompat.cache`): a rerun redoes only what changed
+or is missing, and `force` ignores the cache. Progress is a bar on a terminal and one
 line per file otherwise; the summary table (file, techniques, passes, result, first error,
 time) is printed and written as `OUT/summary.json` and `OUT/summary.md`.
 """
@@ -24,25 +26,31 @@ time) is printed and written as `OUT/summary.json` and `OUT/summary.md`.
 from __future__ import annotations
 
 import json
-import multiprocessing
 import os
 import signal
 import sys
 import time
-from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence, Sized
-from concurrent.futures import Future, ProcessPoolExecutor, as_completed
-from concurrent.futures.process import BrokenProcessPool
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import IO, Any, TypeVar
 
-from fxcompat.cache import Inputs, OutputCache, cache_key, effect_inputs, scene_inputs
+from fxcompat import pool
+from fxcompat.cache import (
+    Inputs,
+    OutputCache,
+    cache_key,
+    effect_inputs,
+    lock,
+    output_parts,
+    output_path,
+    scene_inputs,
+)
 from fxcompat.compiler import CompiledEffect, compile_effect
 from fxcompat.diagnostics import Code, Diagnostic, FxError, Severity, WarningPolicy
 from fxcompat.files import (
     file_kind,
     guarding_inputs,
-    remove_output,
     remove_temporaries,
     write_bytes_atomically,
     write_text_atomically,
@@ -55,6 +63,7 @@ T = TypeVar("T")
 R = TypeVar("R")
 
 ERROR_WIDTH = 72  # first-error column of the printed table; the files keep the whole line
+TIMEOUT = 300.0  # seconds a file may take by default: generous, for a slow render on a busy machine
 
 # ---- tasks and their results ------------------------------------------------------------------
 
@@ -63,7 +72,8 @@ ERROR_WIDTH = 72  # first-error column of the printed table; the files keep the 
 class Options:
     # What every task of a batch shares: preprocessor defines, include directories and the
     # include root (-D, -I, --include-root; scenes bring their own; no root: the folder given),
-    # the D3D9 half-pixel offset, and whether to ignore the cache.
+    # the D3D9 half-pixel offset, whether to ignore the cache, and the seconds a file may take
+    # (--timeout; None: no limit).
     defines: Mapping[str, str] = field(default_factory=dict)
     include_dirs: tuple[Path, ...] = ()
     include_root: Path | None = None
@@ -71,6 +81,7 @@ class Options:
     half_pixel_offset: bool = False
     force: bool = False
     warnings: WarningPolicy = field(default_factory=WarningPolicy)  # -W: which fail a file
+    timeout: float | None = TIMEOUT
 
     def key_options(self, command: str) -> dict[str, Any]:
         """The options that change a task's output, as the cache key holds them."""
@@ -213,7 +224,7 @@ def _prepare_render(task: Task) -> Task | FileResult:
 def _cached(task: Task) -> Task | FileResult:
     if task.options.force:
         return task
-    row = OutputCache(task.out).lookup(task.file, task.key)
+    row = OutputCache(task.out).lookup(task.file, task.key, lambda name: _owns(task, name))
     return task if row is None else _from_cache(row)
 
 
@@ -238,7 +249,7 @@ def _translate(task: Task) -> FileResult:
         _remove_outputs(task)
         return _store(task, _failed(task.file, kept))
     files = {name: text.encode("utf-8") for name, text in translation_files(compiled).items()}
-    write_tree_atomically(task.out / task.output, files)
+    write_tree_atomically(output_path(task.out, task.output, make_folders=True), files)
     outputs = tuple(f"{task.output}/{name}" for name in files)
     _remove_outputs(task, keep=outputs)
     return _store(task, _succeeded(task.file, compiled, kept, outputs))
@@ -265,8 +276,8 @@ def _render(task: Task) -> FileResult:
     if _has_errors(warnings):  # -W error
         _remove_outputs(task)
         return _store(task, _failed(task.file, warnings))
-    (task.out / task.output).parent.mkdir(parents=True, exist_ok=True)
-    write_bytes_atomically(task.out / task.output, image_bytes(image, "npy" if npy else "png"))
+    target = output_path(task.out, task.output, make_folders=True)
+    write_bytes_atomically(target, image_bytes(image, "npy" if npy else "png"))
     _remove_outputs(task, keep=(task.output,))  # an image of the format the scene had before
     return _store(task, _succeeded(task.file, compiled, warnings, (task.output,)))
 
@@ -290,17 +301,43 @@ def _store(task: Task, result: FileResult) -> FileResult:
 
 def _remove_outputs(task: Task, keep: Sequence[str] = ()) -> None:
     """Remove what this file's last recorded run wrote, but for `keep` (what this run wrote):
-    a file that fails leaves no output, not an old one. Only recorded outputs go; nothing else
-    in the folder is touched."""
-    depth = len(Path(task.file).parts)  # a translation's files: remove its folder
+    a file that fails leaves no output, not an old one. Only what a valid cache entry records
+    as this file's own output goes (`_owns`), and only as `OutputCache.remove` removes (a
+    regular file, or recorded files in a real folder, reached through real folders)."""
+    kept = {_top(task, name) for name in keep}
+    recorded = [n for n in OutputCache(task.out).previous_outputs(task.file) if _owns(task, n)]
+    for top in {_top(task, name) for name in recorded}:
+        if top not in kept:
+            inside = {name.rsplit("/", 1)[1] for name in recorded if name.startswith(f"{top}/")}
+            OutputCache(task.out).remove(top, inside)
 
-    def top(output: str) -> tuple[str, ...]:
-        return tuple(output.split("/")[:depth])
 
-    kept = {top(output) for output in keep}
-    for old in {top(output) for output in OutputCache(task.out).previous_outputs(task.file)}:
-        if old not in kept:
-            remove_output(task.out.joinpath(*old))
+def _top(task: Task, name: str) -> str:
+    """The output an output file belongs to: a translation's folder, or the image itself."""
+    depth = len(Path(task.file).parts)
+    return "/".join(name.split("/")[:depth]) if task.command == "translate" else name
+
+
+def _owns(task: Task, name: str) -> bool:
+    """Whether `name` is one of the outputs this task's file gets: for a translation a file
+    directly in `OUT/<file>/`, for a render `OUT/<file stem>.png` or `.npy`."""
+    parts = output_parts(name)
+    if parts is None:
+        return False
+    if task.command == "translate":
+        return "/".join(parts[:-1]) == task.file
+    stem = Path(task.file).with_suffix("").as_posix()
+    return name in (f"{stem}.png", f"{stem}.npy")
+
+
+def _without_output(task: Task, message: str) -> FileResult:
+    """The row of a file whose worker was stopped or died: what it had written is removed
+    (its recorded outputs, and its output if the worker had put one in place already), and
+    nothing is cached (the next run does it again)."""
+    _remove_outputs(task)
+    if task.output:
+        OutputCache(task.out).remove(_top(task, task.output), None)
+    return FileResult(task.file, ok=False, first_error=message)
 
 
 def _succeeded(
@@ -374,130 +411,48 @@ def default_jobs() -> int:
     return max(1, os.cpu_count() or 1)
 
 
-def _pool_context() -> Any:
-    """A fork server where there is one (workers fork from a clean process that has imported
-    fxcompat and made no GL context), else spawn; never a fork of this process."""
-    if "forkserver" in multiprocessing.get_all_start_methods():
-        context = multiprocessing.get_context("forkserver")
-        context.set_forkserver_preload(["fxcompat.batch", "fxcompat.checking"])
-        return context
-    return multiprocessing.get_context("spawn")
-
-
 def run_tasks(
     function: Callable[[T], R],
     tasks: Iterable[T],
     jobs: int,
     crashed: Callable[[T], R],
     on_result: Callable[[int, R], None] | None = None,
+    *,
+    timeout: float | None = None,
+    timed_out: Callable[[T], R] | None = None,
 ) -> list[R]:
-    """`function` of every task, in task order, on `jobs` worker processes (in this process
-    for one job or one task). `on_result(index, result)` is called as each one finishes.
-    `tasks` is consumed lazily: each is handed to a worker as soon as it is taken, so the
-    caller can still be preparing the next ones, and no worker starts if there is none.
-
-    A worker that dies takes its files down with it; they are done again, one at a time in a
-    fresh pool, and the one that kills a worker then gets `crashed(task)`. On Ctrl-C
-    (KeyboardInterrupt) no new task starts, the running ones finish, and it is re-raised.
-    `function` must be a module-level function and tasks and results picklable; as with any
-    pool that does not fork, a script that calls this must guard its entry point with
-    `if __name__ == "__main__":`.
+    """`fxcompat.pool.run_tasks` on workers set up for batch work (`_start_worker`): Ctrl-C
+    goes to this process alone, and a scene's GL context is the worker's own.
 
     Raises:
         FxError: if no worker process can be started at all.
     """
-    report = on_result or (lambda index, result: None)
-    if jobs <= 1 or (isinstance(tasks, Sized) and len(tasks) <= 1):
-        done = []
-        for index, task in enumerate(tasks):
-            done.append(function(task))
-            report(index, done[-1])
-        return done
-    results: dict[int, R] = {}
-    taken: list[T] = []
-    pending = _pool_round(function, _numbered(tasks, taken), jobs, False, results, report)
-    while pending:  # after a worker died: one at a time, to find the file that kills it
-        numbered = ((index, taken[index]) for index in pending)
-        pending = _pool_round(function, numbered, 1, True, results, report)
-        if pending:
-            results[pending[0]] = crashed(taken[pending[0]])
-            report(pending[0], results[pending[0]])
-            pending = pending[1:]
-    return [results[i] for i in range(len(taken))]
-
-
-def _numbered(tasks: Iterable[T], taken: list[T]) -> Iterator[tuple[int, T]]:
-    """(index, task) for each task, kept in `taken` as it is taken."""
-    for task in tasks:
-        taken.append(task)
-        yield len(taken) - 1, task
-
-
-def _pool_round(
-    function: Callable[[T], R],
-    numbered: Iterable[tuple[int, T]],
-    workers: int,
-    one_at_a_time: bool,
-    results: dict[int, R],
-    report: Callable[[int, R], None],
-) -> list[int]:
-    """Run the numbered tasks on a new pool; returns those left undone because a worker died.
-    One at a time, the pool is first checked to start at all (else FxError)."""
-    pool = ProcessPoolExecutor(workers, mp_context=_pool_context(), initializer=_start_worker)
-    left: list[int] = []
-    try:
-        if one_at_a_time:
-            _check_pool_starts(pool)
-            order = list(numbered)
-            for position, (index, task) in enumerate(order):
-                if not _collect(pool.submit(function, task), index, results, report):
-                    left = [i for i, _ in order[position:]]
-                    break
-        else:
-            futures = {pool.submit(function, task): index for index, task in numbered}
-            for future in as_completed(futures):
-                if not _collect(future, futures[future], results, report):
-                    left.append(futures[future])
-    except BaseException:
-        pool.shutdown(wait=True, cancel_futures=True)
-        raise
-    pool.shutdown(wait=True, cancel_futures=True)
-    return sorted(left)
-
-
-def _nothing() -> None:
-    """A task that does nothing: does a worker start at all?"""
-
-
-def _check_pool_starts(pool: ProcessPoolExecutor) -> None:
-    try:
-        pool.submit(_nothing).result()
-    except BrokenProcessPool:
-        raise FxError.at(
-            Code.OPTION,
-            "the worker processes die as they start (see the messages above); "
-            "run with --jobs 1 to work in this process",
-        ) from None
-
-
-def _collect(
-    future: Future[R], index: int, results: dict[int, R], report: Callable[[int, R], None]
-) -> bool:
-    """Record a finished future's result; False if its worker died first."""
-    try:
-        results[index] = future.result()
-    except BrokenProcessPool:
-        return False
-    report(index, results[index])
-    return True
+    return pool.run_tasks(
+        function,
+        tasks,
+        jobs,
+        crashed,
+        on_result,
+        initializer=_start_worker,
+        timeout=timeout,
+        timed_out=timed_out,
+    )
 
 
 def _crashed(task: Task) -> FileResult:
-    return FileResult(
-        task.file,
-        ok=False,
-        first_error="the worker process died while working on this file (a crash in the "
-        "OpenGL driver, or it was killed); the rest of the batch went on",
+    return _without_output(
+        task,
+        "the worker process died while working on this file (a crash in the OpenGL driver, "
+        "or it was killed); the rest of the batch went on",
+    )
+
+
+def _timed_out(task: Task) -> FileResult:
+    return _without_output(
+        task,
+        f"error {Code.OPTION}: timed out: the file was still being worked on after "
+        f"{task.options.timeout:g} s (--timeout), so its worker was stopped; the rest of the "
+        "batch went on",
     )
 
 
@@ -596,7 +551,9 @@ def run_batch(
     and `out/summary.md`.
 
     Raises:
-        FxError: if `root` is not a folder or holds no such file, or `out` cannot be made.
+        FxError: if `root` is not a folder or holds no such file, `out` cannot be made or
+            written to, another batch works in `out` (`fxcompat.cache.lock`), or the summary
+            cannot be written.
         KeyboardInterrupt: when interrupted; what was finished stays finished and cached.
     """
     files = batch_files(command, root, out) if files is None else files
@@ -613,9 +570,26 @@ def run_batch(
         raise FxError.at(
             Code.OPTION, f"cannot make the output folder {str(out)!r}: {reason}"
         ) from None
+    _summaries_can_go(out, "nothing was done")  # said now, not after all the work
+    with lock(out):  # no other batch writes here now: what is half-written was a killed one's
+        return _run_locked(command, root, out, options, jobs, on_result or _ignore, files)
+
+
+def _ignore(index: int, row: FileResult) -> None:
+    pass
+
+
+def _run_locked(
+    command: str,
+    root: Path,
+    out: Path,
+    options: Options,
+    jobs: int,
+    report: Callable[[int, FileResult], None],
+    files: Sequence[str],
+) -> Batch:
     remove_temporaries(out)  # what a killed run was writing
     start = time.perf_counter()
-    report = on_result or (lambda index, row: None)
     rows: dict[int, FileResult] = {}
     todo: list[int] = []  # the index in `files` of each task handed to the pool
 
@@ -633,7 +607,9 @@ def run_batch(
         report(todo[position], row)
 
     workers = min(jobs, len(files))
-    results = run_tasks(run_task, prepared(), workers, _crashed, done)
+    results = run_tasks(
+        run_task, prepared(), workers, _crashed, done, timeout=options.timeout, timed_out=_timed_out
+    )
     rows.update(zip(todo, results, strict=True))
     remove_temporaries(out)  # what workers killed with a dead one were writing
     ordered = tuple(rows[i] for i in range(len(files)))
@@ -642,10 +618,45 @@ def run_batch(
     return batch
 
 
+SUMMARIES = ("summary.json", "summary.md")
+
+
 def write_summaries(batch: Batch) -> None:
-    text = json.dumps(summary_json(batch), indent=2) + "\n"
-    write_text_atomically(batch.out / "summary.json", text)
-    write_text_atomically(batch.out / "summary.md", summary_markdown(batch))
+    """Write `OUT/summary.json` and `OUT/summary.md`, both or neither (each whole).
+
+    Raises:
+        FxError: (E0300) if either cannot be written (a read-only or full folder, a folder of
+            that name), saying that the files' outputs are written and cached all the same.
+    """
+    texts = [json.dumps(summary_json(batch), indent=2) + "\n", summary_markdown(batch)]
+    written: list[Path] = []
+    _summaries_can_go(batch.out, _DONE)
+    try:
+        for name, text in zip(SUMMARIES, texts, strict=True):
+            write_text_atomically(batch.out / name, text)
+            written.append(batch.out / name)
+    except OSError as exc:
+        for path in written:  # the pair is whole or not there
+            path.unlink(missing_ok=True)
+        raise FxError.at(
+            Code.OPTION, _unwritten(batch.out / SUMMARIES[len(written)], exc.strerror or str(exc))
+        ) from None
+
+
+_DONE = "the files' outputs that were written are whole and cached; the summary is not written"
+
+
+def _summaries_can_go(out: Path, then: str) -> None:
+    """FxError unless each summary's place is free or a regular file (a folder or a link
+    there is not a summary to replace); `then` says what that leaves."""
+    for name in SUMMARIES:
+        path = out / name
+        if path.is_symlink() or (path.exists() and not path.is_file()):
+            raise FxError.at(Code.OPTION, _unwritten(path, "it is not a regular file", then))
+
+
+def _unwritten(path: Path, reason: str, then: str = _DONE) -> str:
+    return f"cannot write the batch summary {str(path)!r}: {reason}; {then}"
 
 
 def totals(batch: Batch) -> dict[str, int]:
