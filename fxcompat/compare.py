@@ -25,7 +25,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from fxcompat.diagnostics import Code, FxError
-from fxcompat.files import check_input, write_bytes_atomically
+from fxcompat.files import load_check, write_bytes_atomically
 
 F64 = NDArray[np.float64]
 U8 = NDArray[np.uint8]
@@ -103,13 +103,8 @@ def load_image(path: str | PathLike[str]) -> F64:
             of another shape, or holds values that are not finite.
     """
     file, shown = Path(path), str(path)
-    try:  # only a regular file; and `--diff` may then not replace it
-        check_input(file, MAX_IMAGE_BYTES, "an image")
-    except FileNotFoundError:
-        raise FxError.at(Code.TEXTURE, f"cannot load image {shown!r}: no such file") from None
-    except (OSError, ValueError) as exc:
-        reason = getattr(exc, "strerror", None) or str(exc)
-        raise FxError.at(Code.TEXTURE, f"cannot load image {shown!r}: {reason}") from None
+    # only a regular file; and `--diff` may then not replace it
+    load_check(file, shown, MAX_IMAGE_BYTES, "an image", Code.TEXTURE, "image")
     if file.suffix.lower() == ".npy":
         return _read_npy(file, shown)
     return _read_picture(file, shown)

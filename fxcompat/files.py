@@ -116,6 +116,18 @@ def check_input(path: str | PathLike[str], limit: int, what: str) -> None:
     _remember(info, path, what)
 
 
+def load_check(path: Path, shown: str, limit: int, what: str, code: Code, noun: str) -> None:
+    """`check_input` as a loader reports it: FxError `code`, "cannot load NOUN 'SHOWN': no
+    such file" (or the reason it is not read: a FIFO, over `limit` bytes...)."""
+    try:
+        check_input(path, limit, what)
+    except FileNotFoundError:
+        raise FxError.at(code, f"cannot load {noun} {shown!r}: no such file") from None
+    except (OSError, ValueError) as exc:  # InputFileError among them; ValueError: a NUL byte
+        reason = getattr(exc, "strerror", None) or str(exc)
+        raise FxError.at(code, f"cannot load {noun} {shown!r}: {reason}") from None
+
+
 def file_kind(path: str | PathLike[str]) -> str | None:
     """What `path` is, links followed, in words ("a regular file", "a folder", "a FIFO",
     ...); None if nothing is there (or a link points nowhere)."""

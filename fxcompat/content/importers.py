@@ -25,7 +25,7 @@ from fxcompat.content.mesh import MeshData, MeshPart, concatenate_parts, require
 from fxcompat.content.objtext import check_obj, check_obj_size
 from fxcompat.content.xfile import load_x
 from fxcompat.diagnostics import Code, FxError
-from fxcompat.files import InputFileError, check_input
+from fxcompat.files import InputFileError, check_input, load_check
 from fxcompat.source import SourceFile
 
 MAX_MODEL_BYTES = 256 << 20  # a model file (OBJ, glTF/GLB, PLY, ...); .x files have their own
@@ -74,13 +74,8 @@ def load_model(path: str | PathLike[str]) -> MeshData:
     """
     file = Path(path)
     shown = str(path)
-    try:  # trimesh opens the file itself: only a regular file, before it does
-        check_input(file, MAX_MODEL_BYTES, "a model file")
-    except FileNotFoundError:
-        raise FxError.at(Code.CONTENT, f"cannot load model {shown!r}: no such file") from None
-    except (OSError, ValueError) as exc:
-        reason = getattr(exc, "strerror", None) or str(exc)
-        raise FxError.at(Code.CONTENT, f"cannot load model {shown!r}: {reason}") from None
+    # trimesh opens the file itself: only a regular file, checked before it does
+    load_check(file, shown, MAX_MODEL_BYTES, "a model file", Code.CONTENT, "model")
     if file.suffix.lower() == ".x":
         return load_x(path).mesh
     parts = _load_parts(file, shown)

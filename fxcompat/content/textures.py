@@ -22,7 +22,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from fxcompat.diagnostics import Code, FxError
-from fxcompat.files import check_input
+from fxcompat.files import load_check
 
 U8 = NDArray[np.uint8]
 F64 = NDArray[np.float64]
@@ -232,13 +232,8 @@ def load_image(path: str | PathLike[str]) -> U8:
     """
     file = Path(path)
     shown = str(path)
-    try:  # Pillow opens the file itself: only a regular file, before it does
-        check_input(file, MAX_TEXTURE_BYTES, "a texture file")
-    except FileNotFoundError:
-        raise FxError.at(Code.TEXTURE, f"cannot load texture {shown!r}: no such file") from None
-    except (OSError, ValueError) as exc:
-        reason = getattr(exc, "strerror", None) or str(exc)
-        raise FxError.at(Code.TEXTURE, f"cannot load texture {shown!r}: {reason}") from None
+    # Pillow opens the file itself: only a regular file, checked before it does
+    load_check(file, shown, MAX_TEXTURE_BYTES, "a texture file", Code.TEXTURE, "texture")
     return _read_rgba(file, shown)
 
 
