@@ -320,6 +320,12 @@ class OutputCache:
             records[name] = {"sha256": sha256(data), "bytes": len(data)}
         entry = {"version": ENTRY_VERSION, "key": key, "row": dict(row), "outputs": records}
         path = output_path(self.out, self.entry_name(file), make_folders=True)
+        with contextlib.suppress(FileNotFoundError):
+            mode = os.lstat(path).st_mode
+            if not (stat.S_ISREG(mode) or stat.S_ISDIR(mode)):  # (a folder: E0300 below)
+                # Not an entry of ours (a planted FIFO or link): the cache folder is fxcompat's
+                # own, so it goes (the link itself, never what it points at) for the new entry.
+                path.unlink()
         write_text_atomically(path, json.dumps(entry, indent=1, sort_keys=True) + "\n")
 
     def remove(self, name: str, inside: set[str] | None) -> None:
