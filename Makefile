@@ -32,7 +32,7 @@ demo: setup
 test: setup check pytest
 
 pytest: setup
-	FXCOMPAT_REQUIRE_GL=1 $(BIN)/python -m pytest -q
+	FXCOMPAT_REQUIRE_GL=1 $(BIN)/python -m pytest -q -m "not slow"
 
 check: setup
 	$(BIN)/ruff check fxcompat tests bench tools docs/make_features.py
@@ -62,6 +62,7 @@ gallery: setup
 fuzz: setup
 	$(BIN)/python -m tests.fuzzing --seed 1 --count 20000
 	$(BIN)/python -m tests.input_fuzzing --seed 1 --count 600
+	FXCOMPAT_REQUIRE_GL=1 $(BIN)/python -m pytest -q -m slow tests/hostile
 
 setup: system-packages $(STAMP) $(MIKK_STAMP)
 

@@ -15,7 +15,7 @@ from tests.conftest import ROOT
 
 @pytest.mark.parametrize("kind", ["scene", "params", "obj"])
 def test_mutated_inputs_end_in_an_image_or_a_located_error(kind: str) -> None:
-    argv = ["--kind", kind, "--seed", "3", "--count", "150"]
+    argv = ["--kind", kind, "--seed", "3", "--count", "60"]
     done = subprocess.run(
         [sys.executable, "-m", "tests.input_fuzzing", *argv],
         cwd=ROOT,

@@ -126,7 +126,7 @@ ESCAPES += ["..\\..\\victim\\x", "./../../victim"]
 
 
 @pytest.mark.parametrize("name", ESCAPES)
-@pytest.mark.parametrize("version", [1, 2])
+@pytest.mark.parametrize("version", [pytest.param(1, marks=pytest.mark.slow), 2])  # 1: old form
 def test_a_planted_entry_naming_outputs_outside_out_removes_nothing(
     grader: Path, name: str, version: int
 ) -> None:
@@ -286,6 +286,7 @@ def _until(condition: Any, limit: float = TIME_LIMIT) -> bool:
     return bool(condition())
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs /proc")
 def test_killing_the_batch_leaves_no_process_of_it_behind(tmp_path: Path) -> None:
     course = tmp_path / "course"
@@ -451,6 +452,7 @@ technique Slow
 """
 
 
+@pytest.mark.slow
 def test_a_render_past_the_timeout_fails_alone_and_the_batch_goes_on(
     tmp_path: Path, gl_ctx: Any, monkeypatch: pytest.MonkeyPatch
 ) -> None:

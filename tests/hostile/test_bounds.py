@@ -132,6 +132,7 @@ technique T { pass P { PixelShader = compile ps_3_0 PS(); } }
 """
 
 
+@pytest.mark.slow
 def test_nested_loops_stop_at_the_iteration_budget_of_the_reference_renderer(
     tmp_path: Path,
 ) -> None:

@@ -12,6 +12,7 @@ from __future__ import annotations
 import re
 
 import numpy as np
+import pytest
 
 from fxcompat import ast
 from fxcompat.compiler import compile_effect
@@ -93,6 +94,7 @@ def _statements_effect(count: int) -> str:
     )
 
 
+@pytest.mark.slow
 def test_a_20000_statement_function_compiles_translates_and_runs() -> None:
     count = 20_000
     source = _statements_effect(count)

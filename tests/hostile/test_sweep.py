@@ -25,7 +25,10 @@ COMMANDS = {
 }
 
 
-@pytest.mark.parametrize("command", sorted(COMMANDS))
+# check in make test; translate and render, a few seconds each, in make fuzz
+@pytest.mark.parametrize(
+    "command", [c if c == "check" else pytest.param(c, marks=pytest.mark.slow) for c in COMMANDS]
+)
 @pytest.mark.parametrize("case", CASES, ids=[c.name for c in CASES])
 def test_a_hostile_effect_is_handled(case: Case, command: str, tmp_path: Path) -> None:
     lab = tmp_path / "lab"
