@@ -136,9 +136,16 @@ def load_content(scene: Scene, compiled: CompiledEffect | None = None) -> Conten
     sink = DiagnosticSink()
     cache: dict[str | Path, MeshData] = {}
     notes: list[str] = []
+
+    def effect() -> CompiledEffect:  # compiled at most once, and only when a step needs it
+        nonlocal compiled
+        if compiled is None:
+            compiled = compile_scene(scene)
+        return compiled
+
     for model in scene.models:
         if model.source == "particles" and "particles" not in cache:
-            inputs = vertex_inputs(compiled if compiled is not None else compile_scene(scene))
+            inputs = vertex_inputs(effect())
             cache["particles"] = particle_cloud(inputs)
             notes.append(f"the particles model is made for the effect: {describe_cloud(inputs)}")
         if model.source not in cache:
@@ -146,8 +153,7 @@ def load_content(scene: Scene, compiled: CompiledEffect | None = None) -> Conten
                 cache[model.source] = process_model(_mesh(model.source), scene.processor, sink=sink)
     meshes = tuple(_drawn(cache[m.source], m.drawn_as) for m in scene.models)
     if not scene.strict and meshes:
-        compiled = compiled if compiled is not None else compile_scene(scene)
-        meshes = _completed(meshes, compiled, notes)
+        meshes = _completed(meshes, effect(), notes)
     textures = {}
     texture_options = scene.processor.texture_options()
     texels = 0
