@@ -10,9 +10,10 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import field
 from typing import Any, ClassVar
 
+from fxcompat.records import record
 from fxcompat.source import Span
 
 NO_SPAN = Span("<generated>", 0, 0, 0, 0)
@@ -21,7 +22,7 @@ NO_SPAN = Span("<generated>", 0, 0, 0, 0)
 # ---- types ---------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class TypeSpec:
     # name: a built-in type keyword (float4x4, sampler2D, vector, ...) or a struct/typedef name;
     # params: template arguments of vector<T,N> / matrix<T,R,C>; modifiers: const, row_major ...
@@ -34,14 +35,14 @@ class TypeSpec:
 # ---- expressions ---------------------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Name:
     # A reference to a variable, parameter or global by identifier.
     ident: str
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Literal:
     # value: the number or bool; kind: 'int' | 'float' | 'bool'; text: as written (suffix kept).
     value: int | float | bool
@@ -50,7 +51,7 @@ class Literal:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class UnaryOp:
     # op: '-', '+', '!', '~', '++', '--' applied before operand.
     op: str
@@ -58,7 +59,7 @@ class UnaryOp:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class PostfixOp:
     # op: '++' or '--' applied after operand.
     op: str
@@ -66,7 +67,7 @@ class PostfixOp:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class BinaryOp:
     # A C binary operator (arithmetic, comparison, logical, bitwise, shift) on left and right.
     op: str
@@ -75,7 +76,7 @@ class BinaryOp:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Assign:
     # target op= value; op is '=' or a compound operator such as '+='.
     op: str
@@ -84,7 +85,7 @@ class Assign:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Conditional:
     # cond ? then : otherwise (component-wise in HLSL for vector conditions).
     cond: Expr
@@ -93,7 +94,7 @@ class Conditional:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Comma:
     # left, right: evaluates both, yields right.
     left: Expr
@@ -101,7 +102,7 @@ class Comma:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Call:
     # A call of an intrinsic or user function by name.
     callee: str
@@ -109,7 +110,7 @@ class Call:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class MethodCall:
     # obj.name(args): D3D10 texture methods (`T.Sample(S, uv)`, `T.SampleLevel(...)`).
     obj: Expr
@@ -118,7 +119,7 @@ class MethodCall:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Constructor:
     # type(args): float4(v, 1.0), float3x3(r0, r1, r2).
     type: TypeSpec
@@ -126,7 +127,7 @@ class Constructor:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Cast:
     # (type)operand, including (Struct)0 zero-construction; array_dims: the sizes of an array
     # cast `(float[4])v`, written before the operand but kept last so plain casts omit it.
@@ -136,7 +137,7 @@ class Cast:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Member:
     # obj.name: a struct member, a swizzle (.xyz/.rgba) or a matrix element (._m01/._12).
     obj: Expr
@@ -144,7 +145,7 @@ class Member:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Index:
     # obj[index]: array element, vector component or matrix row.
     obj: Expr
@@ -152,21 +153,21 @@ class Index:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class InitList:
     # { a, b, {c, d} }: a brace initializer, flattened by the checker as HLSL does.
     items: tuple[Expr, ...]
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class StringLiteral:
     # "text" (annotations only); value is unescaped.
     value: str
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Convert:
     # Inserted by the checker only: an implicit conversion of operand to the type named by
     # `to` (a types.Type rendered by name; the checker's side table holds the real type).
@@ -199,7 +200,7 @@ Expr = (
 # ---- sampler states, annotations -----------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class TextureRef:
     # <Name> on the right of `Texture =` in a sampler_state or pass; index: the element of an
     # array parameter, `<g_Lights[0]>` (fixed-function light states), else None.
@@ -208,7 +209,7 @@ class TextureRef:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class CompileShader:
     # compile profile entry(args): the shader of a pass, with compile-time uniform arguments.
     profile: str
@@ -217,7 +218,7 @@ class CompileShader:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class NullValue:
     # `NULL` as a state value (no shader for this stage).
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
@@ -226,7 +227,7 @@ class NullValue:
 StateValue = Expr | TextureRef | CompileShader | NullValue
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class StateAssign:
     # name[index] = value; in a sampler_state block or a pass.
     name: str
@@ -235,14 +236,14 @@ class StateAssign:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class SamplerStateBlock:
     # sampler_state { states }
     states: tuple[StateAssign, ...]
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Annotation:
     # <type name = value;> attached to a parameter, technique or pass.
     type: TypeSpec
@@ -251,7 +252,7 @@ class Annotation:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Register:
     # : register(space, slot[index]) or : packoffset(c0.x): kind is 'register'/'packoffset',
     # args the names ('vs', 'c15' / 'c0', 'x'), index the optional [n]; for the effect model.
@@ -264,7 +265,7 @@ class Register:
 # ---- declarations --------------------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class VarDecl:
     # One declared variable (global, local or struct-free): storage classes, type, name, array
     # sizes, semantic, registers (each `: register(...)` in order, one per stage as in
@@ -281,7 +282,7 @@ class VarDecl:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class StructField:
     # A struct member with interpolation modifiers and semantic.
     modifiers: tuple[str, ...]
@@ -292,7 +293,7 @@ class StructField:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class StructDecl:
     # struct name { fields };
     name: str
@@ -300,7 +301,7 @@ class StructDecl:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class TypedefDecl:
     # typedef type name[dims];
     type: TypeSpec
@@ -309,7 +310,7 @@ class TypedefDecl:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Param:
     # A function parameter: in/out/inout/uniform modifiers, type, name, semantic, default.
     modifiers: tuple[str, ...]
@@ -324,7 +325,7 @@ class Param:
 # ---- statements ----------------------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Block:
     # { statements }; attributes: `[isolate] { ... }` (fxc ignores ones it does not know).
     stmts: tuple[Stmt, ...]
@@ -332,34 +333,34 @@ class Block:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class DeclStmt:
     # One local declaration statement declaring one or more variables.
     decls: tuple[VarDecl, ...]
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class ExprStmt:
     # expr;
     expr: Expr
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class EmptyStmt:
     # ;
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Return:
     # return value;
     value: Expr | None
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class If:
     # [attributes] if (cond) then else otherwise
     attributes: tuple[str, ...]
@@ -369,7 +370,7 @@ class If:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class For:
     # [attributes] for (init; cond; step) body
     attributes: tuple[str, ...]
@@ -380,7 +381,7 @@ class For:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class While:
     # [attributes] while (cond) body
     attributes: tuple[str, ...]
@@ -389,7 +390,7 @@ class While:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class DoWhile:
     # [attributes] do body while (cond);
     attributes: tuple[str, ...]
@@ -398,7 +399,7 @@ class DoWhile:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Case:
     # case value: stmts (value None for `default:`); falls through like C.
     value: Expr | None
@@ -406,7 +407,7 @@ class Case:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Switch:
     # [attributes] switch (cond) { cases }
     attributes: tuple[str, ...]
@@ -415,17 +416,17 @@ class Switch:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Break:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Continue:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Discard:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
@@ -447,7 +448,7 @@ Stmt = (
 )
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class FunctionDecl:
     # A function: storage classes, return type, name, params, return semantic, body (None for a
     # forward declaration); attributes: the names of `[maxtempreg(16)]`-style prefixes.
@@ -461,7 +462,7 @@ class FunctionDecl:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Pass:
     # pass name <annotations> { states }
     name: str | None
@@ -470,7 +471,7 @@ class Pass:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Technique:
     # technique[10] name <annotations> { passes }; keyword: the spelling used.
     keyword: str
@@ -480,7 +481,7 @@ class Technique:
     span: Span = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class CBufferDecl:
     # cbuffer/tbuffer name : register { declarations }: members are ordinary parameters.
     keyword: str
@@ -493,7 +494,7 @@ class CBufferDecl:
 Decl = StructDecl | TypedefDecl | DeclStmt | FunctionDecl | Technique | CBufferDecl
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Module:
     # A whole effect file after preprocessing: its top-level declarations in source order.
     decls: tuple[Decl, ...]

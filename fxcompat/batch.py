@@ -31,7 +31,7 @@ import signal
 import sys
 import time
 from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import asdict, field, replace
 from pathlib import Path
 from typing import IO, Any, TypeVar
 
@@ -58,6 +58,7 @@ from fxcompat.files import (
 )
 from fxcompat.includes import IncludeRoot, find_include_root, inside
 from fxcompat.outputs import image_bytes, output_format, translation_files
+from fxcompat.records import record
 
 T = TypeVar("T")
 R = TypeVar("R")
@@ -68,7 +69,7 @@ TIMEOUT = 300.0  # seconds a file may take by default: generous, for a slow rend
 # ---- tasks and their results ------------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Options:
     # What every task of a batch shares: preprocessor defines, include directories and the
     # include root (-D, -I, --include-root; scenes bring their own; no root: the folder given),
@@ -99,7 +100,7 @@ class Options:
         }
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Task:
     # One file of a batch: `command` ("translate" or "render") on root / file (a POSIX path
     # under root), writing under `out`. `prepare` fills in the cache key, the output (for a
@@ -115,7 +116,7 @@ class Task:
     include_root: IncludeRoot | None = None
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class FileResult:
     # One summary row. ok: the file translated or rendered (now or in the cached run);
     # first_error: the first error's line (file(line,col): error CODE: message); outputs:
@@ -509,7 +510,7 @@ def _not_walked(path: Path, real_root: str) -> str | None:
 # ---- a batch ----------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Batch:
     # A finished batch: its command, folders, worker count, one row per file (in file order)
     # and its wall time in seconds.

@@ -17,7 +17,7 @@ import functools
 import json
 import sys
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import field
 from pathlib import Path
 from typing import Any
 
@@ -34,12 +34,13 @@ from fxcompat.diagnostics import (
 )
 from fxcompat.effect import is_fixed_function
 from fxcompat.includes import IncludeRoot, find_include_root
+from fxcompat.records import record
 
 COMPILED, REJECTED, NOT_COMPILED = "compiled", "rejected", "not compiled"
 FIXED_FUNCTION = "fixed function"  # a pass with neither shader: not translated
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class CheckTask:
     # One effect to check: its path as the user should see it, and the preprocessor options.
     # include_root: found in the checking process (workers may have another current folder),
@@ -52,7 +53,7 @@ class CheckTask:
     root_error: tuple[Diagnostic, ...] = ()
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class FileCheck:
     # What checking one effect found. techniques: (name, ((pass, glsl status), ...)) for an
     # effect that got as far as its effect model (empty otherwise); diagnostics: errors first,

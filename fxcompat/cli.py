@@ -18,11 +18,12 @@ import sys
 import time
 import warnings
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from fxcompat.diagnostics import Code, Diagnostic, FxError, Severity, WarningPolicy, escaped
+from fxcompat.records import record
 from fxcompat.render_options import (
     CONTENT_OPTIONS,
     DEFAULT_SIZE,
@@ -472,7 +473,7 @@ def _positive(text: str) -> int:
 # ---- what every compiling command shares --------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Reporter:
     # How a command reports: `policy` (from -W and --no-warnings) decides which warnings are
     # printed, dropped or made errors; `quiet` keeps informational lines off stdout.

@@ -17,7 +17,6 @@ import html
 import io
 import math
 import sys
-from dataclasses import dataclass
 from os import PathLike
 from pathlib import Path
 
@@ -26,6 +25,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from fxcompat.diagnostics import Code, FxError
 from fxcompat.files import load_check, write_bytes_atomically
+from fxcompat.records import record
 
 F64 = NDArray[np.float64]
 U8 = NDArray[np.uint8]
@@ -46,7 +46,7 @@ _SLACK = 1e-9
 _WIDE_GREY = ("I;16", "I;16B", "I;16L", "I")  # Pillow's modes for 16-bit greyscale PNGs
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Comparison:
     # The metrics of image B against image A, all on the 0-1 scale: the largest and mean
     # absolute channel difference, the root of the mean squared difference, PSNR in dB with
@@ -401,7 +401,7 @@ def write_file(path: Path, data: bytes) -> None:
 # ---- the HTML report -------------------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class PairResult:
     # One image name found in both directories: its comparison, or why none was possible
     # (an unreadable file, different sizes), which counts as a difference.
@@ -413,7 +413,7 @@ class PairResult:
         return self.comparison is not None and self.comparison.within(allow_share)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Report:
     # What `html_report` found: the pairs in name order, the names on one side only, and the
     # settings it judged by (tolerance and heat-map scale 0-1, allowed share of pixels 0-1).

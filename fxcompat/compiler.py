@@ -10,7 +10,7 @@ from __future__ import annotations
 import os
 import time
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import field
 from pathlib import Path
 
 from fxcompat import ast
@@ -20,11 +20,12 @@ from fxcompat.glsl import Translation, translate_effect
 from fxcompat.includes import IncludeRootArg
 from fxcompat.parse import parse, too_deep
 from fxcompat.preprocess import Preprocessed, preprocess
+from fxcompat.records import record
 from fxcompat.source import SourceFile
 from fxcompat.typecheck import TypedModule, check
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class CompiledEffect:
     # Every stage's output for one effect file, and how long each stage took (seconds).
     preprocessed: Preprocessed

@@ -18,7 +18,7 @@ is the oracle, so it runs where the image came from either renderer.
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -28,6 +28,7 @@ from fxcompat.content import MeshData, TextureData
 from fxcompat.content.textures import make_texture
 from fxcompat.diagnostics import Code, Diagnostic, DiagnosticSink, warning
 from fxcompat.effect.model import Pass
+from fxcompat.records import record
 from fxcompat.reference import raster, reference_target
 from fxcompat.reference.pipeline import PassRenderer, Renderer
 from fxcompat.runtime.effect import Effect, EffectParameter, EffectPass
@@ -98,7 +99,7 @@ def _rgb8(image: Image) -> npt.NDArray[np.uint8]:
 # ---- the probe: the scene drawn again by the reference renderer with changes ----------------
 
 
-@dataclass
+@record
 class _Changes:
     # What the probe draws differently from the scene: states turned off for every pass.
     cull: bool = False

@@ -11,8 +11,8 @@ from __future__ import annotations
 import enum
 import re
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
 
+from fxcompat.records import record
 from fxcompat.source import Span
 from fxcompat.suggest import did_you_mean
 
@@ -68,7 +68,7 @@ class Code(enum.StrEnum):
     INTERNAL = "E0900"  # a bug in fxcompat, reported for one file so a batch goes on
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Diagnostic:
     # One message: how bad, which code, the sentence, and where (None for file-less errors,
     # e.g. a missing model given on the command line).
@@ -269,7 +269,7 @@ class DiagnosticSink:
 WARNING_ACTIONS = ("default", "ignore", "error")
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class WarningPolicy:
     # What becomes of warnings, as `-W` says: `default` is the action for every code, `codes`
     # overrides it per code (("X3206", "ignore"), ...). "default" prints the warning, "ignore"

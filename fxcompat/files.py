@@ -28,11 +28,11 @@ import tempfile
 import uuid
 from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
-from dataclasses import dataclass
 from os import PathLike
 from pathlib import Path
 
 from fxcompat.diagnostics import Code, FxError
+from fxcompat.records import record
 
 _TEMPORARY_RE = re.compile(r"^\..+\.[a-z0-9_]{6,}\.tmp$")
 _OPEN_FLAGS = os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_BINARY", 0)
@@ -50,7 +50,7 @@ class InputFileError(OSError):
         super().__init__(code, reason, str(path))
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class _Read:
     # A file read inside `guarding_inputs`: what it was read as, the path given, where it is.
     what: str

@@ -26,11 +26,12 @@ from __future__ import annotations
 import os
 import re
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import field
 from pathlib import PurePath
 from typing import NamedTuple
 
 from fxcompat.diagnostics import Code, Diagnostic, FxError, warning
+from fxcompat.records import record
 from fxcompat.source import Span
 
 __all__ = [
@@ -54,7 +55,7 @@ CURRENT = "the current folder"
 EFFECT = "the effect's folder"
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class IncludeRoot:
     # The folder includes are confined to: its real path (symlinks resolved), the name
     # messages give it (as the user wrote it), and why it is the root (GIVEN, FOLDER, ...).
@@ -137,14 +138,14 @@ class Found(NamedTuple):
     respelt: bool
 
 
-@dataclass(slots=True)
+@record(slots=True)
 class _Area:
     # A folder includes may be read from: its real path and the name messages give it.
     real: str
     shown: str
 
 
-@dataclass(slots=True)
+@record(slots=True)
 class IncludeFinder:
     """The include search of one preprocessor run: the root, the `-I` folders (as given), and
     the folder listings read for names in the wrong case (each folder is listed once)."""

@@ -19,8 +19,9 @@ text only: it knows nothing of types or values.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
 from functools import cache
+
+from fxcompat.records import record
 
 # ---- words ------------------------------------------------------------------------------------
 
@@ -172,7 +173,7 @@ def strip_prefixes(ws: tuple[str, ...]) -> tuple[str, ...]:
 # ---- transforms -------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Transform:
     # The product of `factors` (in order, each 'world', 'view' or 'projection'), then its
     # inverse and / or its transpose (both: the inverse transpose, which carries normals).
@@ -252,7 +253,7 @@ def _in_order(factors: list[str]) -> tuple[str, ...] | None:
 # ---- roles ------------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Role:
     # kind: one of ROLE_KINDS; index: the light or colour number in the name (Lamp0Pos: 0);
     # space: 'world' or 'view' for positions and directions; toward: a light direction the

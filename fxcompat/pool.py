@@ -34,11 +34,11 @@ import signal
 import threading
 import time
 from collections.abc import Callable, Iterable, Iterator, Sized
-from dataclasses import dataclass
 from multiprocessing.connection import Connection, wait
 from typing import Any, TypeVar
 
 from fxcompat.diagnostics import Code, FxError
+from fxcompat.records import record
 
 T = TypeVar("T")
 R = TypeVar("R")
@@ -206,7 +206,7 @@ def _exit_with_batch(lifeline: Connection) -> None:
     os._exit(1)
 
 
-@dataclass(eq=False)  # workers are told apart by identity
+@record(eq=False)  # workers are told apart by identity
 class _Worker:
     # One worker process, the batch side of its pipe, and the task it runs (its index, the
     # task and when its time is up), if any.

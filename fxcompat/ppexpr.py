@@ -15,10 +15,11 @@ from __future__ import annotations
 import operator
 import re
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import field
 from typing import NamedTuple
 
 from fxcompat.diagnostics import Code, Diagnostic, FxError, warning
+from fxcompat.records import record
 from fxcompat.source import SourceFile, Span
 
 MAX_EXPR_DEPTH = 200  # recursion depth of the #if evaluator
@@ -41,7 +42,7 @@ class Token(NamedTuple):
     line: int = 0
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Where:
     # The logical line being processed: its real file and line (errors point there) and its
     # presumed file name and line (what __FILE__, __LINE__ and the LineMap say after #line).
@@ -112,7 +113,7 @@ def _wrap(value: int) -> int:
     return (value + _HALF) % _MOD - _HALF
 
 
-@dataclass(slots=True)
+@record(slots=True)
 class IfExpression:
     """Recursive-descent evaluator of one `#if`/`#elif` expression over 64-bit integers.
 

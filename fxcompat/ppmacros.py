@@ -33,10 +33,11 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import field
 
 from fxcompat.diagnostics import Code, FxError
 from fxcompat.ppexpr import Token, Where
+from fxcompat.records import record
 
 __all__ = [
     "EXPANSION_TOKENS_PER_LINE",
@@ -148,7 +149,7 @@ def quote(text: str) -> str:
 # --- definitions -------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Macro:
     # A macro: its name and replacement tokens, where parameters are tokens of kind 'param'
     # ('raw' next to '##', whose operands are not expanded first), '#param' is one token of
@@ -315,7 +316,7 @@ def _end_of(name: str) -> Token:
     return Token("end", name, "", 0)
 
 
-@dataclass(slots=True)
+@record(slots=True)
 class _Expansion:
     # One `Expander.expand` call: whose macros, which line, where more lines come from, the
     # outermost macro being expanded (named in the budget error), and how many rescans of each

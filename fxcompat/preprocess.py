@@ -43,7 +43,7 @@ import re
 from bisect import bisect_left
 from collections.abc import Callable, Iterator, Mapping, Sequence, Set
 from contextlib import contextmanager
-from dataclasses import dataclass, field
+from dataclasses import field
 from functools import lru_cache
 from typing import NamedTuple
 
@@ -60,6 +60,7 @@ from fxcompat.ppexpr import IfExpression as _Expr
 from fxcompat.ppexpr import Token as _Tok
 from fxcompat.ppexpr import Where as _Where
 from fxcompat.ppmacros import Expander, Macro, define_body, is_plain, parse_define, render, tokenize
+from fxcompat.records import record
 from fxcompat.source import LineMap, LineOrigin, SourceFile, Span, split_lines
 
 __all__ = ["PREDEFINED", "Preprocessed", "files_read", "preprocess"]
@@ -88,7 +89,7 @@ _CONTINUED_RE = re.compile(r"\\[ \t]*(?:\r|\n|\Z)")
 _CONDITIONALS = frozenset({"if", "ifdef", "ifndef", "elif", "else", "endif"})
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Preprocessed:
     # text: the expanded text, one line per input line; line_map: the origin of each output line
     # (never empty: empty output maps to line 1 of the main file); files: the main file first,
@@ -326,7 +327,7 @@ def _error_at(source: SourceFile, line: int, col: int, message: str) -> FxError:
     return FxError.at(Code.PREPROCESSOR, message, Span.point(source, line, col))
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class _Directive:
     # A directive line: its name (None for a bare '#'), the text after the name and the 0-based
     # column where that text starts, the column of the '#', the whole line, where it is, and
@@ -350,7 +351,7 @@ def _parse_directive(logical: _Logical, where: _Where) -> _Directive | None:
     return _Directive(found.group(1), rest, found.end(), hash_col, logical.text, where, next_line)
 
 
-@dataclass(slots=True)
+@record(slots=True)
 class _Cond:
     # One open conditional group: the directive that opened it and where, whether its lines are
     # active now, whether a branch was taken (or the group sits in an inactive one), and
@@ -363,7 +364,7 @@ class _Cond:
     seen_else: bool = False
 
 
-@dataclass(slots=True)
+@record(slots=True)
 class _FileState:
     # One file being processed: the file and its real path, the file origins name and the line
     # offset (both changed by #line), and the stack of open conditional groups.
@@ -377,7 +378,7 @@ class _FileState:
         return not self.conds or self.conds[-1].active
 
 
-@dataclass(slots=True)
+@record(slots=True)
 class _Feed:
     # The logical lines of one file and the index of the next one to process: a macro call whose
     # arguments run past its line takes the following lines from here. `hashes` and `spliced`

@@ -35,7 +35,6 @@ from __future__ import annotations
 
 import weakref
 from collections.abc import Iterator, Mapping
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -62,6 +61,7 @@ from fxcompat.preview_textures import (
     shader_function,
     shader_size,
 )
+from fxcompat.records import record
 from fxcompat.runtime import Effect
 from fxcompat.scene import transform_values
 from fxcompat.scene_file import Camera, Matrix, Scene
@@ -108,7 +108,7 @@ _MODEL_NOTES = {
 }
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Binding:
     # One guess: the parameter it set (None for the model), what it set it to in a few words,
     # how the rig knew (one of BY), and the line `render` prints for it.
@@ -228,7 +228,7 @@ def _light_senses(effect: Effect, explicit: set[str]) -> dict[str, str]:
 # ---- transforms -------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Planned:
     # How one matrix parameter is set per model: the transform its semantic or name means
     # (None: it names none and is set to identity), whether the effect's mul(M, v) wants it

@@ -17,7 +17,7 @@ from __future__ import annotations
 import time
 from collections.abc import Iterator, Mapping, Sequence
 from contextlib import contextmanager
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -41,6 +41,7 @@ from fxcompat.content.primitives import clip_quad, preview_torus, y_up
 from fxcompat.content.textures import MAX_TEXTURE_PIXELS
 from fxcompat.diagnostics import Code, Diagnostic, DiagnosticSink, FxError, warning
 from fxcompat.includes import IncludeRoot
+from fxcompat.records import record
 from fxcompat.runtime import Effect, RenderTarget, xna
 from fxcompat.runtime.render import check_target_size
 from fxcompat.runtime.states import restore_default_states
@@ -88,7 +89,7 @@ DEFAULT_LIGHTING: Mapping[str, Any] = {
 # ---- drawing ----------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Content:
     # The meshes, one per scene model (a file named twice is loaded once), and the loaded
     # textures by parameter name, both processed with the scene's processor options; warnings:
@@ -387,7 +388,7 @@ def _draw_reference(
     return image.astype(np.float32) if float32 else image
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Rendered:
     # One drawn scene: the image; the effect as it drew (its values set) and the content
     # drawn; every guess of the preview rig; E0004 warnings saying why nothing shows when the

@@ -17,7 +17,7 @@ import os
 import re
 import tomllib
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import field
 from os import PathLike
 from pathlib import Path
 from typing import Any
@@ -40,6 +40,7 @@ from fxcompat.effect import value_shape
 from fxcompat.files import InputFileError, check_input, read_input
 from fxcompat.includes import inside
 from fxcompat.preprocess import MAX_FILE_BYTES
+from fxcompat.records import record
 from fxcompat.runtime import CORNFLOWER_BLUE, EffectParameter, xna
 from fxcompat.scene_paths import ScenePaths
 from fxcompat.source import SourceFile, Span, split_lines
@@ -73,7 +74,7 @@ BASIC_EFFECT = asset_path("effects", "BasicEffect.fx")
 # ---- the scene --------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Camera:
     # XNA's CreateLookAt(position, target, up) and CreatePerspectiveFieldOfView(fov_degrees in
     # radians, the target's width / height, near, far). The defaults are `render`'s camera: a
@@ -93,7 +94,7 @@ class Camera:
         return xna.create_perspective_field_of_view(fov, size[0] / size[1], self.near, self.far)
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@record(frozen=True, slots=True, eq=False)
 class Model:
     # source: one of BUILTIN_MODELS or a model file; world: its World matrix (4x4, XNA
     # memory order); span: where the scene names it, for messages (None for --model);
@@ -112,7 +113,7 @@ class Model:
         return "point_sprites" if self.source == "particles" else "triangles"
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@record(frozen=True, slots=True, eq=False)
 class Value:
     # A parameter value as given: float64 numbers shaped as written (() one number or bool, (n,)
     # a list, (rows, cols) a list of rows); span: where it was given (None for --set).
@@ -121,7 +122,7 @@ class Value:
     span: Span | None = None
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class TextureFile:
     # Texture parameter `name` is loaded from image `path`, or for a cube texture from the six
     # `faces` (+X, -X, +Y, -Y, +Z, -Z; `path` is then the first); span as for Value.
@@ -131,7 +132,7 @@ class TextureFile:
     faces: tuple[Path, ...] = ()
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@record(frozen=True, slots=True, eq=False)
 class Scene:
     # Everything one render needs. format None: chosen from the output file's suffix; camera
     # None: World, View and Projection start at identity, so positions are clip space (what

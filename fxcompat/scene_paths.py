@@ -18,16 +18,16 @@ from __future__ import annotations
 
 import os
 from collections.abc import Sequence
-from dataclasses import dataclass
 from pathlib import Path
 
 from fxcompat.diagnostics import Code, FxError
 from fxcompat.includes import EFFECT, IncludeRoot, find_include_root, inside, quoted
+from fxcompat.records import record
 
 __all__ = ["ScenePaths", "allowed_folders"]
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class ScenePaths:
     # The scene file's root, and the real paths of the folders --allow-outside names.
     root: IncludeRoot

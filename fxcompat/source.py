@@ -8,7 +8,9 @@ through `LineMap.span`.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import field
+
+from fxcompat.records import record
 
 __all__ = ["LineMap", "LineOrigin", "SourceFile", "Span", "split_lines"]
 
@@ -32,7 +34,7 @@ def split_lines(text: str) -> list[str]:
     return lines
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class SourceFile:
     # name: the path as the user should see it in messages; text: the file's full contents.
     name: str
@@ -44,7 +46,7 @@ class SourceFile:
         return lines[number - 1] if 1 <= number <= len(lines) else ""
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Span:
     # A 1-based, inclusive start and exclusive end position in `file`; `source` (not compared)
     # lets a diagnostic quote the line without a file registry.
@@ -64,7 +66,7 @@ class Span:
         return Span(source.name, line, col, line, col + 1, source)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class LineOrigin:
     # Where one line of preprocessed text came from: a line of `source`, and whether macro
     # expansion changed it (then columns are only approximate).
@@ -73,7 +75,7 @@ class LineOrigin:
     expanded: bool = False
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class LineMap:
     # origins[i] is the origin of output line i + 1.
     origins: tuple[LineOrigin, ...]

@@ -9,7 +9,9 @@ from __future__ import annotations
 
 import enum
 import re
-from dataclasses import dataclass, field
+from dataclasses import field
+
+from fxcompat.records import record
 
 
 class Kind(enum.IntEnum):
@@ -47,7 +49,7 @@ _KIND_NAMES = {
 }
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Scalar:
     kind: Kind
 
@@ -55,7 +57,7 @@ class Scalar:
         return self.kind.hlsl
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Vector:
     # size 1..4; float1 is a Vector of size 1 (GLSL has none, it becomes a scalar there).
     kind: Kind
@@ -65,7 +67,7 @@ class Vector:
         return f"{self.kind.hlsl}{self.size}"
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Matrix:
     # rows x cols as HLSL counts them: float4x3 has 4 rows of 3 columns.
     kind: Kind
@@ -76,7 +78,7 @@ class Matrix:
         return f"{self.kind.hlsl}{self.rows}x{self.cols}"
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Array:
     element: Type
     length: int
@@ -85,7 +87,7 @@ class Array:
         return f"{self.element}[{self.length}]"
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class StructField:
     name: str
     type: Type
@@ -93,7 +95,7 @@ class StructField:
     modifiers: tuple[str, ...] = ()
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Struct:
     name: str
     fields: tuple[StructField, ...]
@@ -105,7 +107,7 @@ class Struct:
         return self.name
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Sampler:
     # dim: '1D', '2D', '3D', 'CUBE' or '' for the untyped `sampler`; state: D3D10 SamplerState.
     dim: str
@@ -114,7 +116,7 @@ class Sampler:
         return f"sampler{self.dim}" if self.dim != "STATE" else "SamplerState"
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Texture:
     # dim: '1D', '2D', '3D', 'CUBE' or '' for the untyped `texture`; element: the type its
     # D3D10 methods return, from `Texture2D<float2>` (float4 otherwise). The element is not
@@ -126,7 +128,7 @@ class Texture:
         return f"texture{self.dim}"
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Other:
     # void, string: types that carry no shader data.
     name: str

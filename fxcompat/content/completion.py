@@ -15,7 +15,6 @@ rig calls this only when not strict; `build_vertex_channels` itself never guesse
 from __future__ import annotations
 
 from collections.abc import Iterable
-from dataclasses import dataclass
 from typing import Protocol
 
 import numpy as np
@@ -23,6 +22,7 @@ from numpy.typing import NDArray
 
 from fxcompat.content.mesh import MeshData, build_vertex_channels
 from fxcompat.diagnostics import FxError
+from fxcompat.records import record
 from fxcompat.semantics import VERTEX_SYSTEM_VALUES, split_semantic, vertex_channel
 
 F32 = NDArray[np.float32]
@@ -54,7 +54,7 @@ class InputLike(Protocol):
     def elements(self) -> int: ...
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class VertexInput:
     # One vertex-shader input: its semantic, the floats it reads in all (a float2 2, a
     # float4x4 16) and the vertex-stream elements it takes (a matrix: one per register, so a
@@ -64,7 +64,7 @@ class VertexInput:
     elements: int = 1
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class _Wanted:
     name: str  # the channel, normalized (SV_Position is POSITION0)
     width: int  # floats per element

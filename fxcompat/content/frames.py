@@ -9,13 +9,13 @@ N x X (or N x Y), which both modes give where no regular frame exists.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
 from fxcompat.content.tol import tol
+from fxcompat.records import record
 
 F64 = NDArray[np.float64]
 F32 = NDArray[np.float32]
@@ -23,7 +23,7 @@ Bool = NDArray[np.bool_]
 Index = NDArray[np.int64]
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@record(frozen=True, slots=True, eq=False)
 class TangentFrames:
     # One frame per output vertex (k of them; k = n, the input vertex count, in XNA mode, and
     # k >= n in MikkTSpace mode, where split vertices are appended after the n input ones),

@@ -15,7 +15,7 @@ semantic in the effect when the caller says where that is.
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import field
 from types import MappingProxyType
 
 import numpy as np
@@ -29,6 +29,7 @@ from fxcompat.content.tangents import (
     tangent_frames,
 )
 from fxcompat.diagnostics import Code, DiagnosticSink, FxError
+from fxcompat.records import record
 from fxcompat.semantics import (
     normalize_semantic,
     split_semantic,
@@ -58,7 +59,7 @@ __all__ = [
 PRIMITIVES = ("triangles", "points")
 
 
-@dataclass(frozen=True, slots=True, eq=False, init=False)
+@record(frozen=True, slots=True, eq=False, init=False)
 class MeshData:
     # One triangle mesh in XNA conventions. positions (n, 3) float32; faces (m, 3) int32 vertex
     # indices, clockwise-front; normals (n, 3) float32 or None when the file had none; uvs (n, 2)
@@ -192,7 +193,7 @@ def _frozen_faces(values: ArrayLike, vertex_count: int) -> I32:
 # --- parts -------------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class MeshPart:
     # One mesh instance of a loaded scene, already in world space and XNA conventions:
     # positions (n, 3), faces (m, 3) clockwise-front, normals (n, 3), uvs (n, 2) D3D UVs and

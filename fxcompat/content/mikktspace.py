@@ -62,7 +62,6 @@ corner, 3f + i, is used instead.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -98,6 +97,7 @@ from fxcompat.content.mikktspace_spaces import (
     tangent_spaces,
 )
 from fxcompat.content.tol import tol
+from fxcompat.records import record
 
 _NEXT, _PREV = [1, 2, 0], [2, 0, 1]  # rows of corner i + 1 and i - 1
 _KIND_NAMES = {UNWEIGHTED: "fallback_unweighted", BINORMAL: "fallback_binormal"}
@@ -146,7 +146,7 @@ def mikktspace_frames(
 # --- input arrays and welding ------------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class _Mesh:
     # The mesh per corner, each array (3, m): edge the edge from corner i to i + 1 (float64);
     # n the vertex normal (float32, for the corner angles); u, v the UV; welded the weld label
@@ -579,7 +579,7 @@ def _share_axis_frames(spaces: Spaces, space: Index, faces: int) -> Index:
     return space
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class _Output:
     # Output vertices: source (k,) the input vertex and space (k,) the tangent space each
     # stands for, faces (m, 3) the corners re-indexed to them.

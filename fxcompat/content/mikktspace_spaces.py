@@ -11,7 +11,6 @@ Only `mikktspace` uses it; its names are public to that module, not to the packa
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -27,6 +26,7 @@ from fxcompat.content.frames import (
     unit_rows,
 )
 from fxcompat.content.tol import tol
+from fxcompat.records import record
 
 U64 = np.uint64
 F32 = NDArray[np.float32]
@@ -60,7 +60,7 @@ def each(vector: Vec, function: Callable[[NDArray[Any]], NDArray[Any]]) -> Vec:
     return (function(vector[0]), function(vector[1]), function(vector[2]))
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Corners:
     # What the tangent spaces are summed from. Per corner, (3, m): n the vertex normal
     # (float32; one per group); angle the corner angle between the edges projected onto the
@@ -88,7 +88,7 @@ class Corners:
 # --- tangent spaces ----------------------------------------------------------------------------
 
 
-@dataclass(slots=True)
+@record(slots=True)
 class Spaces:
     # The distinct tangent spaces, one row each: one per group, then those that special groups
     # need (sub-groups, fallbacks), then two shared axis frames. of_corner (3m,) each corner's

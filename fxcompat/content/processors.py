@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
 from os import PathLike
 from pathlib import Path
 from typing import Any
@@ -33,6 +32,7 @@ from fxcompat.content.textures import (
     texels,
 )
 from fxcompat.diagnostics import Code, DiagnosticSink, FxError
+from fxcompat.records import record
 from fxcompat.suggest import closest
 
 RGBA8 = tuple[int, int, int, int]
@@ -119,7 +119,7 @@ _CHECKS: dict[str, Callable[[Any], Any]] = {
 # ---- the options -----------------------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class TextureProcessorOptions:
     # XNA 4.0's TextureProcessor properties and defaults: texels equal to color_key_color
     # (RGBA bytes, alpha included) become transparent black when color_key_enabled; colour
@@ -138,7 +138,7 @@ class TextureProcessorOptions:
         _check_fields(self, "TextureProcessor", TEXTURE_PROCESSOR_PARAMETERS)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class ModelProcessorOptions:
     # XNA 4.0's ModelProcessor properties and defaults (the XNA names are in
     # MODEL_PROCESSOR_PARAMETERS). The texture options go to every texture of the model (see

@@ -23,7 +23,6 @@ float64; results are returned as float32 like the vertex buffers they end up in.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -46,6 +45,7 @@ from fxcompat.content.frames import (
 )
 from fxcompat.content.mikktspace import mikktspace_frames
 from fxcompat.content.tol import tol
+from fxcompat.records import record
 
 # The normal given to a vertex that no usable face touches (unreferenced, or only zero-area or
 # cancelling faces). MonoGame leaves such normals at zero, which later normalizes to NaN; +Z is
@@ -62,7 +62,7 @@ TANGENT_MODES = ("xna",)
 SPLITTING_TANGENT_MODES = ("mikktspace",)
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@record(frozen=True, slots=True, eq=False)
 class _Sums:
     # Per-vertex accumulations over the triangles that touch a vertex (float64 unless noted):
     # tangent/binormal (n, 3) sums of dP/du and dP/dv; magnitude (n,) sum of |dP/du|; mixed (n,)

@@ -13,7 +13,7 @@ from __future__ import annotations
 import warnings
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
-from dataclasses import dataclass, field
+from dataclasses import field
 from os import PathLike
 from pathlib import Path
 from typing import Any, Protocol
@@ -23,6 +23,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from fxcompat.diagnostics import Code, FxError
 from fxcompat.files import load_check
+from fxcompat.records import record
 
 U8 = NDArray[np.uint8]
 F64 = NDArray[np.float64]
@@ -48,7 +49,7 @@ _LEVEL_SHAPE = {"1D": "(1, w, 4)", "2D": "(h, w, 4)", "3D": "(d, h, w, 4)", "CUB
 CUBE_FACES = ("+X", "-X", "+Y", "-Y", "+Z", "-Z")
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@record(frozen=True, slots=True, eq=False)
 class TextureData:
     # levels: the mip chain, level 0 first, each uint8 RGBA with row 0 the top row (v = 0):
     #   2D (h, w, 4); 1D (1, w, 4); 3D (d, h, w, 4) with slice 0 at w = 0;

@@ -7,10 +7,10 @@ nothing in `mesh.py`, `tangents.py` or `textures.py` hides a magic constant.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from fxcompat.records import record
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class ContentTolerances:
     # Relative cancellation test for a vertex's tangent sum: the sum counts as degenerate when
     # |sum T| <= tangent_sum_rel * sum |T_i|. Relative, so it does not depend on the mesh's

@@ -14,7 +14,6 @@ a line and column. Binary and compressed `.x` files are refused.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from os import PathLike
 from pathlib import Path
 from typing import Any
@@ -39,6 +38,7 @@ from fxcompat.content.xtext import (
 )
 from fxcompat.diagnostics import Code, Diagnostic, FxError, warning
 from fxcompat.files import read_input
+from fxcompat.records import record
 from fxcompat.source import SourceFile
 
 F64 = NDArray[np.float64]
@@ -47,7 +47,7 @@ I64 = NDArray[np.int64]
 __all__ = ["XMaterial", "XModel", "load_x", "read_x"]
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class XMaterial:
     # A `Material`: name ('' when unnamed), diffuse RGBA face colour, specular power, specular
     # RGB, emissive RGB (floats as written), and the `TextureFilename` string or None.
@@ -59,7 +59,7 @@ class XMaterial:
     texture: str | None
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@record(frozen=True, slots=True, eq=False)
 class XModel:
     # mesh: every mesh of the file in world space, concatenated, in MeshData's conventions;
     # materials: those the meshes' material lists use, in order of first use (a shared
@@ -111,7 +111,7 @@ def read_x(text: str, name: str = "<string>") -> XModel:
 # --- meshes as written ------------------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class _FileMesh:
     # One Mesh object as the file has it (left-handed, local): positions (n, 3), faces as
     # polygons; normals (k, 3) with one normal index per corner, or None; uvs (n, 2) and

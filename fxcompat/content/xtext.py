@@ -14,7 +14,7 @@ from __future__ import annotations
 import functools
 import re
 from collections.abc import Iterator
-from dataclasses import dataclass, field
+from dataclasses import field
 from typing import Any
 
 import numpy as np
@@ -23,6 +23,7 @@ from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedTok
 from numpy.typing import NDArray
 
 from fxcompat.diagnostics import Code, FxError
+from fxcompat.records import record
 from fxcompat.source import SourceFile, Span, split_lines
 
 F64 = NDArray[np.float64]
@@ -118,14 +119,14 @@ def content_error(source: SourceFile, at: At, message: str, width: int = 1) -> F
 # --- parse tree: objects, references, strings, number runs ------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class XReference:
     # `{ Name }` or `{ Name <GUID> }` (at the name); name is None for `{ <GUID> }`.
     name: str | None
     at: At
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class XObject:
     # `Kind [Name] { members }`: the template name, the object's name or None, the members in
     # order (NUMBERS and STRING tokens, references, objects), where the kind and the closing
@@ -281,7 +282,7 @@ def _run_number(run: Token, index: int) -> tuple[At, str]:
     return _line_col(text, start, token_at(run)), text[start:stop]
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Polygons:
     # sizes (f,): indices per face; corners (sum(sizes),): the indices, face after face;
     # size_at (f,): where each face's size is among the object's numbers (for messages).

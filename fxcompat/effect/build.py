@@ -11,7 +11,7 @@ leaves its parameter without a default and says why in a warning.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -54,6 +54,7 @@ from fxcompat.effect.states import (
     sampler_field,
 )
 from fxcompat.effect.values import BadValue, Names, loose_value, state_value, value_text
+from fxcompat.records import record
 from fxcompat.typecheck import SymbolKind, TypedModule
 from fxcompat.types import (
     SHADER_VARIABLES,
@@ -285,7 +286,7 @@ def _state_object(decl: ast.VarDecl, kind: str, names: Names, sink: DiagnosticSi
 # ---- techniques ------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class _Passes:
     # What building passes reads: the module, the globals' kinds and constants, the uniform
     # parameters (compile arguments and shader choices may name them), where problems go.

@@ -10,13 +10,14 @@ translation, not of the model (see `glsl.Interface`).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import field, replace
 from typing import Any, NamedTuple, TypeAlias
 
 import numpy as np
 import numpy.typing as npt
 
 from fxcompat.effect.states import ValueType, normalize
+from fxcompat.records import record
 from fxcompat.source import Span
 from fxcompat.types import Sampler, Texture, Type
 
@@ -51,7 +52,7 @@ class Color(NamedTuple):
         return cls(r / 255.0, g / 255.0, b / 255.0, a / 255.0)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Reference:
     # A state bound to a declaration by name; kind: 'texture', 'sampler' or 'parameter' (a
     # D3D9 state expression such as `AlphaRef = <Threshold>`, read when the pass is applied);
@@ -73,7 +74,7 @@ StateValue: TypeAlias = (
 )
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Annotation:
     # <type name = value;> on a parameter, technique or pass, its value in the declared type.
     name: str
@@ -82,7 +83,7 @@ class Annotation:
     span: Span
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Parameter:
     # A global: name, type, semantic (upper case), annotations by name, the initializer's
     # value or None, location; storage: storage classes with the implicit 'uniform' spelled out
@@ -112,7 +113,7 @@ class Parameter:
         return isinstance(self.type, Sampler)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class RenderState:
     # One `Name[index] = value;` of a pass or sampler_state block: the canonical D3D name (as
     # written when the state is unknown), its stage index, the typed value, the value as
@@ -132,7 +133,7 @@ class RenderState:
         return self.type is not None
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class SamplerState:
     # A sampler: its name, the texture parameter it reads (XNA pairs them by `Texture = <T>`),
     # the effective value of each field by canonical D3D name (a D3D10 `Filter` also sets
@@ -146,7 +147,7 @@ class SamplerState:
     reduction: str | None = None
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class StateObject:
     # A D3D10 state object (`BlendState NoBlend { BlendEnable[0] = FALSE; };`): its name, type
     # ('BlendState', 'DepthStencilState' or 'RasterizerState') and fields as written.
@@ -156,7 +157,7 @@ class StateObject:
     span: Span
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class CompileArgument:
     # One argument of `compile vs_2_0 VS(...)`, for the entry's `uniform` parameter in the same
     # place: the text as written; its value shaped to that parameter's type (None when it
@@ -172,7 +173,7 @@ class CompileArgument:
     constant: str | None = None
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class ShaderRef:
     # `compile profile entry(args)`: stage 'vs' or 'ps'; args: the compile-time arguments.
     stage: str
@@ -182,7 +183,7 @@ class ShaderRef:
     span: Span
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class ShaderChoice:
     # `VertexShader = (VSArray[VSIndices[ShaderIndex]]);`: the stage's shader is element
     # `selector` of the shader array `array`, picked when the pass is drawn from the current
@@ -205,7 +206,7 @@ class ShaderChoice:
 VariantKey: TypeAlias = tuple[int | None, int | None]
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class PassVariant:
     # One pair of shaders a pass with shader choices draws with: key, the shaders, and each
     # assignment of the selecting parameters (the scalar ones the choices read; the others at
@@ -228,7 +229,7 @@ class PassVariant:
         return "-".join(f"{a}{i}" for a, i in zip(self.arrays, self.key, strict=True) if a)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Pass:
     # vertex / pixel: the shaders (for a pass with shader choices, the pair the parameters'
     # defaults pick); choices: the stages whose shader is picked when drawn, with variants the
@@ -253,7 +254,7 @@ class Pass:
         return found[-1] if found else None
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Technique:
     name: str
     passes: tuple[Pass, ...]
@@ -261,7 +262,7 @@ class Technique:
     span: Span
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class EffectModel:
     # Everything the effect file declares: settable parameters (textures and samplers
     # included, as XNA lists them), every sampler with its state, techniques; `typed` is the

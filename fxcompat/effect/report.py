@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -35,10 +34,11 @@ from fxcompat.effect.model import (
 from fxcompat.effect.preshader import STAGE_STATES
 from fxcompat.effect.states import TEXFILTER, ValueKind, ValueType
 from fxcompat.effect.values import value_text
+from fxcompat.records import record
 from fxcompat.types import Array, Kind, Struct, Type, kind_of
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class PassUse:
     # What one pass's shaders read: parameter names (uniforms), and (sampler, texture) pairs;
     # variant: the label of the variant it is for; variants: for a pass with shader choices,

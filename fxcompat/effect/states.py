@@ -15,7 +15,8 @@ from __future__ import annotations
 
 import enum
 from collections.abc import Iterable
-from dataclasses import dataclass
+
+from fxcompat.records import record
 
 
 class ValueKind(enum.Enum):
@@ -41,7 +42,7 @@ def normalize(word: str) -> str:
     return word.lower().replace("_", "")
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class ValueType:
     # kind: see ValueKind; name: the D3D type shown in messages and `inspect` ('D3DBLEND');
     # names: (D3D spelling, D3D number or None) in the order messages list them; for FLAGS the
@@ -287,7 +288,7 @@ TEXTURE_STAGES = range(8)
 ANY_INDEX = range(1 << 16)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class StateSpec:
     # name: canonical D3D spelling; type: what its value must be; group: where D3D documents
     # it ('render', 'sampler', 'texture stage', 'light', ...); indices: the `[n]` it accepts,

@@ -11,7 +11,6 @@ but names a numeric parameter binds the state to that parameter (D3D9's state ex
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -21,9 +20,10 @@ from fxcompat.constfold import Env, NotConstant, constant_array
 from fxcompat.diagnostics import Code
 from fxcompat.effect.model import Color, Reference, StateValue
 from fxcompat.effect.states import ValueKind, ValueType
+from fxcompat.records import record
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Names:
     # kinds: what each global declares: 'texture', 'sampler', 'value' (any other parameter),
     # or a D3D10 state object's type ('BlendState', ...); constants: the values of const and

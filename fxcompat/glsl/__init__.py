@@ -12,7 +12,7 @@ has one translation per variant: the one its defaults pick is made with the othe
 from __future__ import annotations
 
 from collections.abc import Iterator
-from dataclasses import dataclass, field
+from dataclasses import field
 
 from fxcompat.diagnostics import Code, Diagnostic, DiagnosticSink
 from fxcompat.effect.model import EffectModel, Pass, PassVariant, Reference, ShaderRef, VariantKey
@@ -46,6 +46,7 @@ from fxcompat.glsl.program import (
     stage_text,
     struct_text,
 )
+from fxcompat.records import record
 from fxcompat.typecheck import FunctionInfo, Symbol, SymbolKind, TypedModule
 from fxcompat.types import Array, Sampler, Struct, Texture, Type
 
@@ -58,7 +59,7 @@ CONVENTIONS = (
 )
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class PassGLSL:
     # The two shaders of one pass and the interface the runtime binds them through; variant:
     # which shaders of the pass's shader arrays these are (None for a pass without choices).
@@ -78,7 +79,7 @@ class PassGLSL:
         return f"{base}.{self.variant.file_label}" if self.variant is not None else base
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Translation:
     # Every pass of every technique (for a pass with shader choices: its default variant
     # first, then the others translated so far), the file-level warnings, and what

@@ -9,7 +9,7 @@ directives so a driver error names the `.fx` line.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import field
 from typing import Any, ClassVar
 
 from fxcompat import ast
@@ -23,6 +23,7 @@ from fxcompat.glsl.lower import (
     GlslSwizzle,
     GlslTemplate,
 )
+from fxcompat.records import record
 from fxcompat.typecheck import FunctionInfo, Symbol, TypedModule
 from fxcompat.types import Array, Struct, Type, component_count
 
@@ -54,7 +55,7 @@ POSTFIX = 15
 PRIMARY = 16
 
 
-@dataclass
+@record
 class Naming:
     """GLSL names chosen for HLSL symbols, functions, structs and struct fields."""
 

@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import field
 
 import numpy as np
 
@@ -29,6 +29,7 @@ from fxcompat import ast
 from fxcompat.diagnostics import Code, DiagnosticSink
 from fxcompat.effect.model import CompileArgument
 from fxcompat.glsl.lower import array_suffix, float_text, glsl_type
+from fxcompat.records import record
 from fxcompat.semantics import (
     VERTEX_SYSTEM_VALUES,
     normalize_semantic,
@@ -105,7 +106,7 @@ def output_semantic(semantic: str) -> str:
     return "DEPTH0" if sem in ("SV_DEPTH0", "DEPTH0") else sem
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Attribute:
     # A vertex input: its semantic, GLSL name, GLSL type as declared, floats it reads and
     # explicit location; span: where the effect names the semantic (for a message about a
@@ -120,7 +121,7 @@ class Attribute:
     elements: int = 1
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Varying:
     # A vertex-shader output carried to the pixel shader: semantic, GLSL name and type,
     # how it is interpolated, and the HLSL type the vertex shader wrote.
@@ -131,14 +132,14 @@ class Varying:
     type: Type
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class FragmentOutput:
     semantic: str
     name: str
     location: int
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class UniformLeaf:
     # One non-struct member of a struct-typed uniform: its GLSL name as the driver lists it
     # (`Sun.Color`, `Lights[1].Power`), its place in the parameter's value (("Color",),
@@ -148,7 +149,7 @@ class UniformLeaf:
     type: Type
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Uniform:
     # An effect parameter as the shaders see it: HLSL name, GLSL name, HLSL type; a struct
     # (or array of structs) also lists its leaves, which GL sets one by one.
@@ -158,7 +159,7 @@ class Uniform:
     leaves: tuple[UniformLeaf, ...] = ()
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class SamplerBinding:
     # A sampler uniform: the HLSL sampler, its GLSL name, the texture parameter it reads
     # (from `Texture = <Name>`), the texture unit the runtime binds, and the dimension it
@@ -170,7 +171,7 @@ class SamplerBinding:
     dimension: str = "2D"
 
 
-@dataclass
+@record
 class Interface:
     """Everything the runtime needs to feed one pass's program."""
 
@@ -195,7 +196,7 @@ class Interface:
         return next((a for a in self.attributes if a.semantic == semantic), None)
 
 
-@dataclass
+@record
 class _Slot:
     # One scalar/vector/matrix value an entry point reads or writes: where it lives in the
     # HLSL call (`access`, e.g. 'a0.TexCoord'), its semantic and type; the semantic as written

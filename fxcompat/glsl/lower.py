@@ -19,10 +19,11 @@ whose operands are still HLSL nodes; the generator prints them and lowers the op
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+from dataclasses import field
 from typing import Any
 
 from fxcompat import ast
+from fxcompat.records import record
 from fxcompat.typecheck import IntrinsicCall, TypedModule, UserCall, matrix_elements
 from fxcompat.typecheck.rules import is_reinterpretation
 from fxcompat.types import (
@@ -43,7 +44,7 @@ from fxcompat.types import (
 NO_SPAN = ast.NO_SPAN
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class GlslCall:
     # name(args): a GLSL constructor or built-in function, printed verbatim.
     name: str
@@ -51,7 +52,7 @@ class GlslCall:
     span: Any = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class GlslOp:
     # left op right with GLSL's meaning of op.
     op: str
@@ -60,7 +61,7 @@ class GlslOp:
     span: Any = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class GlslSwizzle:
     # operand.components (xyzw letters).
     operand: Any
@@ -68,7 +69,7 @@ class GlslSwizzle:
     span: Any = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class GlslIndex:
     # operand[index] with a constant index.
     operand: Any
@@ -76,14 +77,14 @@ class GlslIndex:
     span: Any = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class GlslLiteral:
     # A literal already spelled in GLSL.
     text: str
     span: Any = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class GlslHelperCall:
     # name(args) of a helper function made for this program; definition: its GLSL text, which
     # the generator collects so the stage declares it once.
@@ -93,7 +94,7 @@ class GlslHelperCall:
     span: Any = field(default=NO_SPAN, kw_only=True, compare=False)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class GlslTemplate:
     # An intrinsic's GLSL template from the table, '{0}'... replaced by the printed args.
     template: str

@@ -12,11 +12,11 @@ scales either. So the scale states change nothing, as on D3D9, and the translati
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from fxcompat.diagnostics import Code, DiagnosticSink
 from fxcompat.effect.model import Pass, Reference
+from fxcompat.records import record
 
 if TYPE_CHECKING:
     from fxcompat.glsl.interface import Interface
@@ -28,7 +28,7 @@ _FLOAT_STATES = {"PointSize": DEFAULT_SIZE, "PointSize_Min": DEFAULT_MIN,
                  "PointScale_C": 0.0}  # fmt: skip
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class PointStates:
     # One pass's point states. sprite: PointSpriteEnable as the pass sets it, None when it
     # leaves it to the device (the host program: XNA's particle systems set it in C#); size:

@@ -8,7 +8,7 @@ and the assembly with the in/out declarations and `main()` from `interface.Entry
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import field
 from typing import Any
 
 from fxcompat import ast
@@ -16,6 +16,7 @@ from fxcompat.diagnostics import Code, DiagnosticSink
 from fxcompat.glsl.generator import GLSL330, Naming
 from fxcompat.glsl.lower import array_suffix, combined_sampler_name, glsl_type, state_argument
 from fxcompat.glsl.names import needs_rename, safe_name
+from fxcompat.records import record
 from fxcompat.typecheck import FunctionInfo, IntrinsicCall, SymbolKind, TypedModule, UserCall
 from fxcompat.typecheck.intrinsics import TEXTURE_DIMENSIONS
 from fxcompat.typecheck.scope import Symbol
@@ -210,7 +211,7 @@ def _texture_helpers() -> dict[str, str]:
 TEXTURE_HELPERS = _texture_helpers()
 
 
-@dataclass
+@record
 class StageParts:
     """The reachable pieces of one stage, in module order."""
 

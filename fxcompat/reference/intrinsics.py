@@ -24,17 +24,17 @@ Where HLSL or IEEE leave a value undefined the reference defines it, and says so
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
+from fxcompat.records import record
 from fxcompat.reference.noise import noise
 from fxcompat.reference.values import NDArray, cast_kind
 from fxcompat.types import Kind, Scalar, Type, Vector
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Operands:
     # One intrinsic call: its argument values, their (converted) types, the result type and
     # the evaluator's float dtype.

@@ -16,11 +16,11 @@ then the channel mask. An RGBA8 target clamps the shader's colour and the blend 
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
+from fxcompat.records import record
 from fxcompat.reference.values import NDArray
 from fxcompat.runtime.states import (
     GL_ALWAYS,
@@ -62,7 +62,7 @@ GL_FUNC_ADD, GL_FUNC_SUBTRACT, GL_FUNC_REVERSE_SUBTRACT = 0x8006, 0x800A, 0x800B
 GL_MIN, GL_MAX = 0x8007, 0x8008
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Fragments:
     # F fragments that passed the pixel shader: flat pixel index (row * width + column),
     # draw-order key (earlier draws first), depth in [0, 1], RGBA colour (F, 4), and whether

@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import warnings
 from collections.abc import Callable, Iterator
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -37,6 +36,7 @@ from fxcompat.effect.model import Pass, Reference, ShaderRef, is_fixed_function
 from fxcompat.effect.preshader import select as select_variant
 from fxcompat.glsl import fixed_function_message
 from fxcompat.glsl.points import PointStates
+from fxcompat.records import record
 from fxcompat.reference import raster
 from fxcompat.reference.evaluator import Evaluator
 from fxcompat.reference.output import Fragments, Framebuffer
@@ -81,7 +81,7 @@ class ReferenceWarning(UserWarning):
     """Something the reference render could not draw as written (NaN positions or colours)."""
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Slot:
     # One semantic value an entry point reads or writes: where it sits (parameter index or
     # -1 for the result, then struct fields), its semantic, type and interpolation modifiers;
@@ -94,7 +94,7 @@ class Slot:
     written: str = ""
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Lanes:
     # L fragment lanes in 2x2 quads, from triangles or points alike: pixel column and row,
     # covered (else a helper lane), each lane's three source vertices with perspective and
@@ -119,7 +119,7 @@ class Lanes:
         return len(self.x)
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Varying:
     # A vertex-stage output by semantic: per-vertex values (V, *shape), HLSL type, modifiers.
     value: NDArray

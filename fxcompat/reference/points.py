@@ -14,10 +14,10 @@ lanes extend past the square, so its derivatives are 1 / size.
 from __future__ import annotations
 
 from collections.abc import Iterator
-from dataclasses import dataclass
 
 import numpy as np
 
+from fxcompat.records import record
 from fxcompat.reference.raster import BATCH_QUADS, SUBPIXEL, _ramp
 from fxcompat.reference.values import NDArray
 
@@ -25,7 +25,7 @@ _QUAD_X = np.array([0, 1, 0, 1])
 _QUAD_Y = np.array([0, 0, 1, 1])
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Points:
     # P points that survive clipping: `source` (P,) the vertex each is; centre (P, 2) in
     # pixels (y down); size (P,) in pixels; depth (P,) z/w; w (P,) clip-space w; fixed
@@ -42,7 +42,7 @@ class Points:
         return len(self.source)
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class PointBatch:
     # 4 lanes per quad, as raster.QuadBatch: the point of each lane (an index into Points),
     # pixel column and row, whether the pixel is covered, and the sprite coordinate (L, 2).

@@ -20,10 +20,10 @@ interpolate from the vertex shader's outputs directly.
 from __future__ import annotations
 
 from collections.abc import Iterator
-from dataclasses import dataclass
 
 import numpy as np
 
+from fxcompat.records import record
 from fxcompat.reference.values import NDArray
 
 SUBPIXEL = 256  # vertex positions snap to 1/256 pixel
@@ -40,7 +40,7 @@ _QUAD_X = np.array([0, 1, 0, 1])
 _QUAD_Y = np.array([0, 0, 1, 1])
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Setup:
     # S screen triangles, each from one original triangle `source` (ordered as drawn), with
     # vertices in clockwise order after culling: `fixed` (S, 3, 2) int64 positions in 1/256
@@ -64,7 +64,7 @@ class Setup:
         return len(self.source)
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class QuadBatch:
     # 4 lanes per quad, lanes of a quad consecutive (top-left, top-right, bottom-left, bottom-
     # right): the setup triangle of the lane, pixel column/row, whether the pixel is covered

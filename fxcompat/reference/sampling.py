@@ -23,12 +23,12 @@ reductions are not evaluated.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
 from fxcompat.content import TextureData
+from fxcompat.records import record
 from fxcompat.reference.values import NDArray, unsupported
 from fxcompat.runtime.states import (
     GL_CLAMP_TO_BORDER,
@@ -72,7 +72,7 @@ _CUBE_AXES = (
 )
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class TextureUnit:
     # levels: the mip chain as floats in [0, 1] (layout as TextureData's); dimension: how the
     # sampler reads it ('1D', '2D', '3D', 'CUBE'); settings: the sampler's resolved states.

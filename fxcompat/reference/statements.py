@@ -13,13 +13,14 @@ look at the mask, as a GPU's inactive lanes in a diverged warp do.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import field
 from typing import Any
 
 import numpy as np
 
 from fxcompat import ast
 from fxcompat.diagnostics import Code, FxError
+from fxcompat.records import record
 from fxcompat.reference.values import Mask, Value, select, truth, zeros
 from fxcompat.typecheck import TypedModule
 from fxcompat.typecheck.rules import constant_index
@@ -32,7 +33,7 @@ from fxcompat.types import Type
 MAX_ITERATIONS = 1 << 16
 
 
-@dataclass
+@record
 class Breakable:
     # A loop or switch around the statement being run: lanes that left it by break, and (loops
     # only) lanes that skipped the rest of this iteration by continue.
@@ -41,7 +42,7 @@ class Breakable:
     continued: Mask
 
 
-@dataclass
+@record
 class Frame:
     # One call of a function: its locals and parameters by symbol id, the lanes that returned
     # and the value each returned, and the loops/switches open in it.

@@ -16,13 +16,13 @@ request), as the GLSL path maps them all to `float`.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
 from typing import Any, TypeAlias
 
 import numpy as np
 import numpy.typing as npt
 
 from fxcompat.diagnostics import Code, FxError
+from fxcompat.records import record
 from fxcompat.source import Span
 from fxcompat.types import (
     Array,
@@ -42,7 +42,7 @@ Mask: TypeAlias = npt.NDArray[np.bool_]
 Value: TypeAlias = Any  # NDArray | dict[str, Value] | list[Value] | ObjectRef
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class ObjectRef:
     # A sampler or texture global, by the effect parameter's name; kind: 'sampler'/'texture'.
     name: str

@@ -14,13 +14,13 @@ through `runtime.gl`. Sampler states: filters, address modes, lod bias and clamp
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
 from typing import Any
 
 from fxcompat.diagnostics import Code, DiagnosticSink, FxError
 from fxcompat.effect.model import Color, Pass, Reference, SamplerState, StateObject
 from fxcompat.glsl.interface import D3D_COMPARE_OPERATORS
 from fxcompat.glsl.points import PointStates, point_states
+from fxcompat.records import record
 
 GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL = 0x0200, 0x0201, 0x0202, 0x0203
 GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS = 0x0204, 0x0205, 0x0206, 0x0207
@@ -129,7 +129,7 @@ MODELLED = {
 }
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class StencilSide:
     # One face's stencil test: compare function, and the ops on stencil fail, depth fail, pass.
     func: int
@@ -138,7 +138,7 @@ class StencilSide:
     zpass: int
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Stencil:
     # D3D's front (clockwise) faces are GL's front after the y flip; CCW_* are GL's back.
     front: StencilSide
@@ -151,7 +151,7 @@ class Stencil:
 NO_POINT_STATES = PointStates()  # D3D9's defaults
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class PassStates:
     # The GL state one pass needs, resolved from its D3D states and XNA's defaults.
     cull: str | None  # 'front' / 'back' in GL terms after the y flip, None = no culling
@@ -552,7 +552,7 @@ _MIN_FILTERS = {
 }
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class SamplerSettings:
     min_filter: int
     mag_filter: int

@@ -8,12 +8,13 @@ beside them rather than on them).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import field
 from typing import Any
 
 from fxcompat import ast
 from fxcompat.diagnostics import Diagnostic, FxError, Severity
 from fxcompat.parse import too_deep
+from fxcompat.records import record
 from fxcompat.typecheck.checker import Checker
 from fxcompat.typecheck.rules import matrix_elements
 from fxcompat.typecheck.scope import Symbol, SymbolKind
@@ -21,7 +22,7 @@ from fxcompat.typecheck.state import ERROR, FunctionInfo, IntrinsicCall, UserCal
 from fxcompat.types import Struct, Type
 
 
-@dataclass(frozen=True, eq=False)
+@record(frozen=True, eq=False)
 class TypedModule:
     # module: the rewritten tree; structs/globals/functions: what the module declares;
     # warnings: non-fatal diagnostics (X3206 ...). The private tables are keyed by node id and

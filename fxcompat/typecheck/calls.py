@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import functools
 from collections.abc import Sequence
-from dataclasses import dataclass
 
+from fxcompat.records import record
 from fxcompat.typecheck.convert import Loss, assign_conversion, dims, float_kind, unify
 from fxcompat.typecheck.intrinsics import Intrinsic, Overload
 from fxcompat.types import (
@@ -30,7 +30,7 @@ from fxcompat.types import (
 )
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Match:
     # params: the type each argument converts to; result: the call's type; cost: number of
     # inexact conversions (for overload ranking); truncated: some argument loses components.

@@ -11,8 +11,8 @@ stages never re-derive these rules.
 from __future__ import annotations
 
 import enum
-from dataclasses import dataclass
 
+from fxcompat.records import record
 from fxcompat.types import (
     Array,
     Kind,
@@ -35,7 +35,7 @@ class Loss(enum.Enum):
     TRUNCATE = "truncate"  # components dropped: float4 -> float3, float4x4 -> float3x4
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Conversion:
     loss: Loss
     target: Type

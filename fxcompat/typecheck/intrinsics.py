@@ -20,7 +20,7 @@ which operand is a matrix.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from fxcompat.records import record
 
 # Where an intrinsic may be called. Those that read screen-space derivatives (ddx, clip, a
 # texture read with an implicit lod) exist in pixel shaders only, as in fxc: a vertex shader
@@ -33,7 +33,7 @@ BOTH_STAGES = ("vs", "ps")
 TEXTURE_SHADERS = ("tx",)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Overload:
     # glsl: this overload's own template, where it differs from the intrinsic's.
     # stages: where this overload may be called, where it differs from the intrinsic's.
@@ -43,7 +43,7 @@ class Overload:
     stages: tuple[str, ...] | None = None
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Intrinsic:
     # name: HLSL spelling; overloads: candidate signatures; glsl: a template where {0}, {1}...
     # are the lowered arguments; special: a rule name for shape logic the patterns cannot say;
@@ -141,7 +141,7 @@ _ENTRIES = [
 # that are coordinates, and how a coordinate and a gradient reach GLSL. A 1D texture is a 2D
 # texture one texel high (the runtime has no 1D textures): it is read at v = 0.5 with no v
 # gradient, which samples and filters exactly as a 1D texture does.
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class TextureDimension:
     sampler: str
     coords: str

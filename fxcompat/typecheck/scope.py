@@ -9,8 +9,9 @@ model that exactly.
 from __future__ import annotations
 
 import enum
-from dataclasses import dataclass, field
+from dataclasses import field
 
+from fxcompat.records import record
 from fxcompat.source import Span
 from fxcompat.types import Type
 
@@ -22,7 +23,7 @@ class SymbolKind(enum.Enum):
     PARAM = "param"
 
 
-@dataclass(eq=False, slots=True)
+@record(eq=False, slots=True)
 class Symbol:
     # Compared by identity: two locals named `i` in different blocks are different symbols.
     name: str
@@ -34,7 +35,7 @@ class Symbol:
     modifiers: tuple[str, ...] = ()
 
 
-@dataclass(slots=True)
+@record(slots=True)
 class Scope:
     parent: Scope | None = None
     names: dict[str, Symbol] = field(default_factory=dict)

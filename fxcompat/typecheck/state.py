@@ -11,7 +11,6 @@ the type of an expression that already produced a diagnostic.
 from __future__ import annotations
 
 from collections.abc import Iterator, Mapping
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -19,6 +18,7 @@ import numpy as np
 from fxcompat import ast, constfold
 from fxcompat.constfold import NotConstant, Values, as_kind, value_shape
 from fxcompat.diagnostics import Code, DiagnosticSink
+from fxcompat.records import record
 from fxcompat.suggest import did_you_mean, keyword_hint
 from fxcompat.typecheck.calls import Match
 from fxcompat.typecheck.convert import Loss, assign_conversion
@@ -84,18 +84,18 @@ class Constants(Mapping[str, Values]):
         return sum(1 for _ in self)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class IntrinsicCall:
     intrinsic: Intrinsic
     match: Match
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class UserCall:
     function: FunctionInfo
 
 
-@dataclass(slots=True)
+@record(slots=True)
 class FunctionInfo:
     # One user function: its (rewritten) declaration, parameter symbols and return type.
     decl: ast.FunctionDecl
