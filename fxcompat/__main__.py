@@ -2,6 +2,6 @@
 
 import sys
 
-from fxcompat.cli import main
+from fxcompat.cli import command
 
-sys.exit(main())
+sys.exit(command())

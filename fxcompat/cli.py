@@ -7,7 +7,7 @@ whatever is written appears whole (see `files.py`). Usage errors exit 2, as argp
 `translate DIR` and `render DIR` run a batch over a folder (`fxcompat.batch`), and `check`
 reports on effects without writing anything (`fxcompat.checking`); this module only wires
 their arguments. It imports the stages a command uses when that command runs, so
-`fxcompat --version` and `--help` load nothing but argparse.
+`fxcompat --version` and `--help` load nothing of the pipeline.
 """
 
 from __future__ import annotations
@@ -101,7 +101,25 @@ _STATUS = {
 }
 
 
+def command() -> int:
+    """The `fxcompat` program (the console script and `python -m fxcompat`): `main` in a process
+    of its own."""
+    # lark imports interegular whenever it is installed (the tests install it), only to check
+    # a grammar's terminals for collisions when a grammar is built strictly; the command never
+    # does, and the import costs a tenth of a translation.
+    sys.modules.setdefault("interegular", None)  # type: ignore[arg-type]
+    return main()
+
+
 def main(argv: Sequence[str] | None = None) -> int:
+    arguments = sys.argv[1:] if argv is None else list(argv)
+    if arguments[:1] == ["--version"]:
+        # What argparse's version action would print, without building every command's
+        # options first: a script asking for the version pays for nothing else.
+        from fxcompat import __version__
+
+        print(f"fxcompat {__version__}")
+        return 0
     parser = _parser()
     args = parser.parse_args(argv)
     handler: Callable[[argparse.Namespace], int] = args.handler

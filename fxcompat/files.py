@@ -25,7 +25,6 @@ import re
 import shutil
 import stat
 import tempfile
-import uuid
 from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
 from os import PathLike
@@ -315,7 +314,7 @@ def remove_output(path: str | PathLike[str]) -> None:
     if not (target.exists() or target.is_symlink()):
         return
     if target.is_dir() and not target.is_symlink():
-        doomed = target.with_name(f".{target.name}.{uuid.uuid4().hex[:12]}.tmp")
+        doomed = target.with_name(f".{target.name}.{os.urandom(6).hex()}.tmp")
         os.replace(target, doomed)
         shutil.rmtree(doomed, ignore_errors=True)
     else:

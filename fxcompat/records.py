@@ -25,7 +25,6 @@ import inspect  # already loaded: dataclasses imports it
 import marshal
 import os
 import sys
-import tempfile
 from collections.abc import Callable
 from types import CodeType, SimpleNamespace
 from typing import Any, TypeVar, dataclass_transform, overload
@@ -443,6 +442,8 @@ class _CodeCache:
         over the old one (a process reading it meanwhile sees one or the other)."""
         if self.path is None or sys.dont_write_bytecode:
             return
+        import tempfile  # here, at exit: most processes find the cache complete
+
         folder = os.path.dirname(self.path)
         try:
             os.makedirs(folder, exist_ok=True)
