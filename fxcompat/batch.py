@@ -405,11 +405,27 @@ def _worker_context() -> Any:
     return ctx
 
 
-def default_jobs() -> int:
+# The fewest files for which a pool of workers beats working in this process, by command:
+# the pool's fixed cost (a fork server that imports the stages and readies the parser before
+# the first worker forks, ~0.3 s of one core) against a file's time (translating or checking
+# a corpus effect ~10-20 ms; rendering a scene ~0.2 s). Measured by `bench/batch.py`, whose
+# table shows the default never slower than one job.
+POOL_PAYS_FROM = {"translate": 64, "check": 64, "render": 4}
+
+
+def usable_cores() -> int:
     """The number of cores this process may run on."""
     if hasattr(os, "sched_getaffinity"):
         return max(1, len(os.sched_getaffinity(0)))
     return max(1, os.cpu_count() or 1)
+
+
+def default_jobs(command: str, files: int) -> int:
+    """`--jobs` when none is given: one (this process) until the batch has files enough to pay
+    for the pool's start (`POOL_PAYS_FROM`), then one worker per usable core."""
+    if files < POOL_PAYS_FROM[command]:
+        return 1
+    return usable_cores()
 
 
 def run_tasks(
@@ -421,9 +437,11 @@ def run_tasks(
     *,
     timeout: float | None = None,
     timed_out: Callable[[T], R] | None = None,
+    preload: Sequence[str] = (),
 ) -> list[R]:
     """`fxcompat.pool.run_tasks` on workers set up for batch work (`_start_worker`): Ctrl-C
-    goes to this process alone, and a scene's GL context is the worker's own.
+    goes to this process alone, and a scene's GL context is the worker's own. The workers'
+    fork server imports `preload` besides the front end.
 
     Raises:
         FxError: if no worker process can be started at all.
@@ -437,6 +455,7 @@ def run_tasks(
         initializer=_start_worker,
         timeout=timeout,
         timed_out=timed_out,
+        preload=preload,
     )
 
 
@@ -609,7 +628,14 @@ def _run_locked(
 
     workers = min(jobs, len(files))
     results = run_tasks(
-        run_task, prepared(), workers, _crashed, done, timeout=options.timeout, timed_out=_timed_out
+        run_task,
+        prepared(),
+        workers,
+        _crashed,
+        done,
+        timeout=options.timeout,
+        timed_out=_timed_out,
+        preload=_preload(command),
     )
     rows.update(zip(todo, results, strict=True))
     remove_temporaries(out)  # what workers killed with a dead one were writing
@@ -617,6 +643,15 @@ def _run_locked(
     batch = Batch(command, root, out, jobs, ordered, time.perf_counter() - start)
     write_summaries(batch)
     return batch
+
+
+# What a render batch's fork server imports besides the front end (`fxcompat.preload`):
+# imported only, as a GL context is never made before a fork.
+PRELOAD_RENDER = ("fxcompat.scene", "fxcompat.runtime", "fxcompat.content", "fxcompat.reference")
+
+
+def _preload(command: str) -> tuple[str, ...]:
+    return PRELOAD_RENDER if command == "render" else ()
 
 
 SUMMARIES = ("summary.json", "summary.md")
@@ -806,7 +841,9 @@ def run_folder(
     files = batch_files(command, root, out)
     progress = Progress(len(files), root, label=command, quiet=quiet)
     try:
-        batch = run_batch(command, root, out, options, jobs or default_jobs(), progress, files)
+        batch = run_batch(
+            command, root, out, options, jobs or default_jobs(command, len(files)), progress, files
+        )
     except KeyboardInterrupt:
         progress.close()
         print(

@@ -226,7 +226,7 @@ def check_paths(
     return run_tasks(
         check_file,
         tasks,
-        jobs or default_jobs(),
+        jobs or default_jobs("check", len(tasks)),
         _crashed,
         timeout=timeout,
         timed_out=functools.partial(_timed_out, seconds=timeout or 0.0),

@@ -452,7 +452,10 @@ def _add_half_pixel_argument(parser: argparse.ArgumentParser) -> None:
     )
 
 
-_JOBS_HELP = "worker processes (default: one per core; 1 works in this process)"
+_JOBS_HELP = (
+    "worker processes (default: one per core for a folder large enough to pay for them, "
+    "else 1; 1 works in this process)"
+)
 _TIMEOUT_HELP = (
     "the seconds one file may take; a file still working then fails, the rest go on (default: 300)"
 )

@@ -33,7 +33,7 @@ import os
 import signal
 import threading
 import time
-from collections.abc import Callable, Iterable, Iterator, Sized
+from collections.abc import Callable, Iterable, Iterator, Sequence, Sized
 from multiprocessing.connection import Connection, wait
 from typing import Any, TypeVar
 
@@ -43,8 +43,9 @@ from fxcompat.records import record
 T = TypeVar("T")
 R = TypeVar("R")
 
-# The modules whose functions workers run, imported once in the fork server.
-PRELOAD = ["fxcompat.batch", "fxcompat.checking"]
+# What the fork server imports before it forks a worker: the modules whose functions workers
+# run, with the parser and the stages' caches made ready (`fxcompat.preload`); callers add more.
+PRELOAD = ("fxcompat.preload",)
 _READY = "ready"  # a worker's first message: it started and is waiting for a task
 _STOP_WAIT = 5.0  # seconds a worker told to stop may take before it is killed
 
@@ -61,6 +62,7 @@ def run_tasks(
     initializer: Callable[[], None] | None = None,
     timeout: float | None = None,
     timed_out: Callable[[T], R] | None = None,
+    preload: Sequence[str] = (),
 ) -> list[R]:
     """`function` of every task, in task order, on `jobs` worker processes (in this process
     for one job or one task). `on_result(index, result)` is called as each one finishes.
@@ -83,7 +85,7 @@ def run_tasks(
     expired = timed_out or crashed
     if jobs <= 1 or (isinstance(tasks, Sized) and len(tasks) <= 1):
         return _in_process(function, tasks, report, timeout, expired)
-    pool = _Pool(function, jobs, initializer, timeout)
+    pool = _Pool(function, jobs, initializer, timeout, (*PRELOAD, *preload))
     try:
         return pool.run(_numbered(tasks), report, crashed, expired)
     finally:
@@ -163,12 +165,12 @@ def _lifeline() -> Connection:
     return _LIFELINE[0]
 
 
-def _context() -> Any:
+def _context(preload: Sequence[str]) -> Any:
     """A fork server where there is one (workers fork from a clean process that has imported
-    fxcompat and made no GL context), else spawn; never a fork of this process."""
+    `preload` and made no GL context), else spawn; never a fork of this process."""
     if "forkserver" in multiprocessing.get_all_start_methods():
         context = multiprocessing.get_context("forkserver")
-        context.set_forkserver_preload(PRELOAD)
+        context.set_forkserver_preload(list(preload))
         return context
     return multiprocessing.get_context("spawn")
 
@@ -227,10 +229,11 @@ class _Pool:
         jobs: int,
         initializer: Callable[[], None] | None,
         timeout: float | None,
+        preload: Sequence[str],
     ) -> None:
         self.function, self.jobs, self.initializer = function, jobs, initializer
         self.timeout = math.inf if timeout is None else timeout
-        self.context = _context()
+        self.context = _context(preload)
         self.workers: list[_Worker] = []
         self.again: list[tuple[int, Any]] = []  # tasks whose worker died, to try once more
         self.retried: set[int] = set()  # the indices of those
