@@ -14,6 +14,7 @@ have no peer: their goals are absolute (`--version` ≤ 0.1 s, the 512² sphere 
 
 from __future__ import annotations
 
+import os
 import resource
 import shutil
 import statistics
@@ -43,12 +44,17 @@ class Cost:
     wall: float  # seconds of wall clock
 
 
+# A student's shell: Python writes and reads its `.pyc` files (a test runner's
+# PYTHONDONTWRITEBYTECODE would make every run compile every module).
+ENV = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+
+
 def run(commands: Commands, cwd: Path) -> Cost:
     """Run `commands` one after another (each must succeed): their CPU and wall time."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
     for command in commands:
-        subprocess.run(command, cwd=cwd, check=True, capture_output=True)
+        subprocess.run(command, cwd=cwd, check=True, capture_output=True, env=ENV)
     wall = time.perf_counter() - start
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
@@ -56,6 +62,10 @@ def run(commands: Commands, cwd: Path) -> Cost:
 
 
 def fxcompat(*args: str) -> Commands:
+    """The `fxcompat` console script of this venv, as a student types it (else `-m`)."""
+    script = Path(sys.executable).parent / "fxcompat"
+    if script.exists():
+        return [[str(script), *args]]
     return [[sys.executable, "-m", "fxcompat", *args]]
 
 
@@ -107,6 +117,7 @@ def rows(work: Path) -> list[tuple[str, Cost, Cost | None, str]]:
         ("translate NormalMap.fx -o OUT", fxcompat("translate", str(EFFECT), "-o",
          str(work / "out")), peer_translate, "≤ 2x the peer"),
         ("check NormalMap.fx", fxcompat("check", str(EFFECT)), peer_check, "—"),
+        ("inspect NormalMap.fx", fxcompat("inspect", str(EFFECT)), None, "—"),
         ("--version", fxcompat("--version"), None, "≤ 0.1 s"),
         ("render NormalMap.fx, the 512² sphere", fxcompat("render", str(EFFECT), "--model",
          "sphere", "--size", "512x512", "-o", str(work / "sphere.png")), None, "≤ 0.6 s"),

@@ -63,10 +63,16 @@ def image_score(image: Image, clear: Sequence[float]) -> tuple[float, int]:
     uint8 or float (clamped to [0, 1] and rounded to 8 bits, as an RGBA8 target stores it);
     covered means a colour (RGB, alpha aside) other than `clear`'s."""
     rgb = _rgb8(np.asarray(image))
-    background = np.rint(np.clip(np.asarray(clear[:3], np.float64), 0, 1) * 255)
-    covered = np.any(rgb != background.astype(np.uint8), axis=2)
-    packed = rgb[covered].astype(np.int64) @ np.array([1 << 16, 1 << 8, 1])
+    covered = _covered(rgb, clear)
+    shown = rgb[covered].astype(np.int64)
+    packed = (shown[:, 0] << 16) | (shown[:, 1] << 8) | shown[:, 2]
     return float(covered.mean()), int(np.unique(packed).size)
+
+
+def _covered(rgb: npt.NDArray[np.uint8], clear: Sequence[float]) -> npt.NDArray[np.bool_]:
+    """Where an 8-bit RGB image differs from the clear colour."""
+    background = np.rint(np.clip(np.asarray(clear[:3], np.float64), 0, 1) * 255)
+    return np.any(rgb != background.astype(np.uint8), axis=2)
 
 
 def meaningful(image: Image, clear: Sequence[float]) -> bool:
@@ -85,8 +91,14 @@ def looks_empty(image: Image, clear: Sequence[float]) -> bool:
     """Whether `image` shows next to nothing: under MIN_COVERAGE of its pixels covered, or
     every covered pixel one flat colour. (An image between that and `meaningful`, a few
     colours, is a real if plain result and is not diagnosed.)"""
-    coverage, colours = image_score(image, clear)
-    return coverage < MIN_COVERAGE or colours <= 1
+    # Run after every render: two linear passes, where `image_score`'s count of colours
+    # sorts every covered pixel (most of a 2048² render's own time).
+    rgb = _rgb8(np.asarray(image))
+    covered = _covered(rgb, clear)
+    if covered.mean() < MIN_COVERAGE:
+        return True
+    shown = rgb[covered]
+    return bool(np.all(shown == shown[0]))
 
 
 def _rgb8(image: Image) -> npt.NDArray[np.uint8]:

@@ -10,7 +10,6 @@ in the wrong case (`Return`, `Sampler_State`) gets `keyword_hint`.
 
 from __future__ import annotations
 
-import difflib
 from collections.abc import Iterable
 
 # difflib's default: below this, two names share too little to be worth suggesting.
@@ -40,6 +39,8 @@ def closest(name: str, candidates: Iterable[str]) -> str | None:
         longer = sorted((c for c in lowered if c.startswith(key)), key=len)
         if longer:
             return lowered[longer[0]]
+    import difflib  # only when a name is not found: most runs never need it
+
     close = difflib.get_close_matches(key, list(lowered), n=1, cutoff=CUTOFF)
     return lowered[close[0]] if close else None
 
