@@ -28,17 +28,18 @@ from __future__ import annotations
 
 import contextlib
 import math
-import multiprocessing
 import os
 import signal
 import threading
 import time
 from collections.abc import Callable, Iterable, Iterator, Sequence, Sized
-from multiprocessing.connection import Connection, wait
-from typing import Any, TypeVar
+from typing import TYPE_CHECKING, Any, TypeVar
 
 from fxcompat.diagnostics import Code, FxError
 from fxcompat.records import record
+
+if TYPE_CHECKING:  # multiprocessing itself is imported when a pool starts: `check FILE` never
+    from multiprocessing.connection import Connection
 
 T = TypeVar("T")
 R = TypeVar("R")
@@ -161,6 +162,8 @@ def _lifeline() -> Connection:
     exactly when this process is gone."""
     global _LIFELINE
     if _LIFELINE is None:
+        import multiprocessing
+
         _LIFELINE = multiprocessing.Pipe(duplex=False)
     return _LIFELINE[0]
 
@@ -168,6 +171,8 @@ def _lifeline() -> Connection:
 def _context(preload: Sequence[str]) -> Any:
     """A fork server where there is one (workers fork from a clean process that has imported
     `preload` and made no GL context), else spawn; never a fork of this process."""
+    import multiprocessing
+
     if "forkserver" in multiprocessing.get_all_start_methods():
         context = multiprocessing.get_context("forkserver")
         context.set_forkserver_preload(list(preload))
@@ -316,6 +321,8 @@ class _Pool:
             watched[w.conn] = w
             watched[w.process.sentinel] = w
         handled: set[int] = set()
+        from multiprocessing.connection import wait
+
         for ready in wait(list(watched), left):
             worker = watched[ready]
             if id(worker) not in handled:
@@ -384,6 +391,8 @@ class _Pool:
             left = max(0.0, min(w.deadline for w in running) - time.monotonic())
             watched: dict[Any, _Worker] = {w.conn: w for w in running}
             watched.update({w.process.sentinel: w for w in running})
+            from multiprocessing.connection import wait
+
             for ready in wait(list(watched), None if left == math.inf else left):
                 worker = watched[ready]
                 if worker not in self.workers or worker.index is None:
