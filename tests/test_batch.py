@@ -625,3 +625,24 @@ def test_check_shows_the_warnings_of_a_file_that_fails_later(
     assert "error X3004: invalid value 'Sideways' for render state 'CullMode'" in out
     assert "warning X3206: implicit truncation" in out
     assert out.index("error X3004") < out.index("warning X3206")
+
+
+def preloaded(n: int) -> tuple[bool, bool]:
+    """A pool task that says whether its worker started with the fork server's preload done:
+    the stages imported and the shipped effect compiled (so the parser is open)."""
+    return "fxcompat.preload" in sys.modules, "fxcompat.glsl" in sys.modules
+
+
+def test_workers_start_with_the_stages_imported_and_the_parser_ready() -> None:
+    assert (
+        run_tasks(preloaded, [1, 2, 3], 2, crashed=lambda n: (False, False)) == [(True, True)] * 3
+    )
+
+
+def test_the_default_job_count_is_one_until_a_folder_pays_for_a_pool() -> None:
+    cores = batch.usable_cores()
+    for command, enough in batch.POOL_PAYS_FROM.items():
+        assert batch.default_jobs(command, 1) == 1
+        assert batch.default_jobs(command, enough - 1) == 1
+        assert batch.default_jobs(command, enough) == cores
+    assert batch.POOL_PAYS_FROM["render"] < batch.POOL_PAYS_FROM["translate"]  # a render costs more
