@@ -3,11 +3,13 @@
 One evaluator serves the checker (array sizes such as `float4 Lights[MAX_LIGHTS * 2]`), the
 effect builder (parameter defaults, annotation values, `compile` arguments) and the preshader
 (`VSArray[VSIndices[ShaderIndex]]`, evaluated from the parameters' current values at draw
-time). An expression folds to one flat numpy vector of its scalar components in HLSL
-(row-major) order, and the dtype carries the kind: `bool` for bool, `int64` for int and uint
-(so `0xFFFFFFFF` keeps its value, as a DWORD state needs), `float64` for the floating kinds.
-So `7 / 2` is 3 and `7 / 2.0` is 3.5, `true` stays a bool, and `-true` is the int -1, as in
-HLSL.
+time). An expression folds to one flat `Value` (`fxcompat.constvalue`) of its scalar
+components in HLSL (row-major) order, whose kind is HLSL's: bool for bool, int for int and
+uint (64 bits, so `0xFFFFFFFF` keeps its value, as a DWORD state needs), float (float64) for
+the floating kinds. So `7 / 2` is 3 and `7 / 2.0` is 3.5, `true` stays a bool, and `-true` is
+the int -1, as in HLSL. Plain Python numbers, computed as numpy computes on int64 and float64
+(see `constvalue`): these are a handful of components, and the commands that only compile
+never load numpy.
 
 What folds: literals, constructors and casts (which set the kind), `{}` lists, unary and binary
 operators, `?:`, swizzles, indexing (`Kernel[2]`, `VSIndices[ShaderIndex]`, a vector's or a
@@ -19,20 +21,21 @@ parameters' values). Anything else raises `NotConstant`; an index outside its ar
 
 from __future__ import annotations
 
+import math
+import operator
 from collections.abc import Callable, Mapping
 from typing import Any
 
-import numpy as np
-import numpy.typing as npt
-
 from fxcompat import ast
+from fxcompat import constvalue as cv
+from fxcompat.constvalue import BOOL, FLOAT, INT, Value
 from fxcompat.types import Array, Kind, Matrix, Type, Vector, kind_of, parse_builtin
 
-Values = npt.NDArray[Any]  # dtype bool, int64 or float64
-Floats = npt.NDArray[np.float64]
-# Names a constant expression may read, each a numpy array in its value shape (see
-# `value_shape`) whose dtype is its kind as above.
-Env = Mapping[str, Values]
+Values = Value  # of kind bool, int or float
+Floats = Value  # of kind float
+# Names a constant expression may read, each a Value in its value shape (see `value_shape`)
+# and of its kind, as above.
+Env = Mapping[str, Value]
 
 
 class NotConstant(Exception):
@@ -50,22 +53,21 @@ class IndexOutOfRange(NotConstant):
 
 
 def constant_value(expr: Any, env: Env | None = None) -> Values:
-    """The scalar components of a constant expression, flat, with the dtype of its kind.
+    """The scalar components of a constant expression, flat, in the kind of its type.
 
     >>> constant_value(ast.BinaryOp("/", ast.Literal(7, "int", "7"), ast.Literal(2, "int", "2")))
-    array([3])
+    Value([3], kind='i')
     """
-    with np.errstate(all="ignore"):  # IEEE results (inf, nan) as the GPU would give them
-        return _evaluate(expr, env or {})
+    return _evaluate(expr, env or {})
 
 
 def constant_array(expr: Any, env: Env | None = None) -> Floats:
-    """The scalar components of a constant expression as float64, flat, in HLSL order.
+    """The scalar components of a constant expression as floats, flat, in HLSL order.
 
     >>> constant_array(ast.UnaryOp("-", ast.Literal(2, "int", "2"))).tolist()
     [-2.0]
     """
-    return np.asarray(constant_value(expr, env), dtype=np.float64)
+    return constant_value(expr, env).promoted(FLOAT)
 
 
 def constant_int(expr: Any, env: Env | None = None) -> int:
@@ -73,14 +75,14 @@ def constant_int(expr: Any, env: Env | None = None) -> int:
     values = constant_value(expr, env)
     if values.size != 1:
         raise NotConstant(f"{_describe(expr)} has {values.size} components, not one")
-    value = float(values[0])
-    if not np.isfinite(value):
+    value = float(values.items[0])
+    if not math.isfinite(value):
         raise NotConstant(f"{_describe(expr)} is {value}, not an integer")
     return int(value)
 
 
 def value_shape(t: Type) -> tuple[int, ...]:
-    """numpy shape of a value of `t`: () scalar, (n,) vector, (r, c) matrix, arrays prefix."""
+    """Shape of a value of `t`: () scalar, (n,) vector, (r, c) matrix, arrays prefix."""
     if isinstance(t, Vector):
         return (t.size,)
     if isinstance(t, Matrix):
@@ -90,28 +92,33 @@ def value_shape(t: Type) -> tuple[int, ...]:
     return ()
 
 
-def dtype_of(kind: Kind | None) -> type[np.generic]:
-    """The numpy dtype that holds values of `kind` here."""
+def value_kind(kind: Kind | None) -> str:
+    """The Value kind that holds values of `kind` here: bool, int (int and uint) or float."""
     if kind is Kind.BOOL:
-        return np.bool_
+        return BOOL
     if kind in (Kind.INT, Kind.UINT):
-        return np.int64
-    return np.float64
+        return INT
+    return FLOAT
 
 
 def as_kind(values: Values, kind: Kind | None) -> Values:
     """Values converted to a kind as HLSL converts: toward zero for ints, "not zero" for
     bool (a float NaN or infinity made an int is 0, where HLSL leaves it undefined)."""
     if kind is Kind.BOOL:
-        return np.asarray(values != 0)
+        return Value([x != 0 for x in values.items], BOOL, values.shape)
     if kind in (Kind.INT, Kind.UINT):
-        if values.dtype == np.float64:
-            finite = np.where(np.isfinite(values), np.trunc(values), 0.0)
-            return np.clip(finite, -(2.0**62), 2.0**62).astype(np.int64)
-        return values.astype(np.int64)
+        if values.kind == FLOAT:
+            return Value([_float_to_int(x) for x in values.items], INT, values.shape)
+        return values.promoted(INT)
     if kind is None:
         return values
-    return np.asarray(values, dtype=np.float64)
+    return values.promoted(FLOAT)
+
+
+def _float_to_int(x: float) -> int:
+    if not math.isfinite(x):
+        return 0
+    return min(max(math.trunc(x), -(2**62)), 2**62)
 
 
 def _evaluate(expr: Any, env: Env) -> Values:
@@ -131,22 +138,22 @@ def _describe(expr: Any) -> str:
 
 def _literal(expr: ast.Literal, env: Env) -> Values:
     if expr.kind == "bool":
-        return np.array([bool(expr.value)])
+        return Value((bool(expr.value),), BOOL)
     if expr.kind == "int":
-        return np.array([min(int(expr.value), 2**62)], dtype=np.int64)
-    return np.array([float(expr.value)], dtype=np.float64)
+        return Value((min(int(expr.value), 2**62),), INT)
+    return Value((float(expr.value),), FLOAT)
 
 
 def _name(expr: ast.Name, env: Env) -> Values:
     if expr.ident in env:
-        return np.asarray(env[expr.ident]).reshape(-1)
+        return env[expr.ident].flat()
     raise NotConstant(f"{expr.ident!r} is not a constant")
 
 
 def _shaped(expr: Any, env: Env) -> tuple[Values, str]:
     """The value of an indexable expression in its shape, and how to name it in a message."""
     if isinstance(expr, ast.Name) and expr.ident in env:
-        return np.asarray(env[expr.ident]), expr.ident
+        return env[expr.ident], expr.ident
     if isinstance(expr, ast.Index):
         base, name = _shaped(expr.obj, env)
         return _element(base, name, expr.index, env)
@@ -159,11 +166,11 @@ def _element(base: Values, name: str, index: Any, env: Env) -> tuple[Values, str
     position = constant_int(index, env)
     if not 0 <= position < base.shape[0]:
         raise IndexOutOfRange(name, position, base.shape[0])
-    return base[position], f"{name}[{position}]"
+    return base.element(position), f"{name}[{position}]"
 
 
 def _index(expr: ast.Index, env: Env) -> Values:
-    return np.asarray(_shaped(expr, env)[0]).reshape(-1)
+    return _shaped(expr, env)[0].flat()
 
 
 def _items(expr: ast.Constructor | ast.InitList, env: Env) -> Values:
@@ -174,91 +181,113 @@ def _items(expr: ast.Constructor | ast.InitList, env: Env) -> Values:
         kind = kind_of(target) if target is not None else None
         parts = [as_kind(p, kind) for p in parts]
     if not parts:
-        return np.zeros(0)
-    return np.concatenate(_promoted(*parts))
+        return Value((), FLOAT)
+    promoted = _promoted(*parts)
+    return Value([x for p in promoted for x in p.items], promoted[0].kind)
 
 
 def _promoted(*parts: Values) -> list[Values]:
     """Operands in their common kind: bool < int < float, as HLSL promotes."""
-    if any(p.dtype == np.float64 for p in parts):
-        return [np.asarray(p, dtype=np.float64) for p in parts]
-    if any(p.dtype == np.int64 for p in parts):
-        return [np.asarray(p, dtype=np.int64) for p in parts]
-    return list(parts)
+    kind = cv.common_kind(*parts)
+    return [p.promoted(kind) for p in parts]
 
 
 def _arithmetic(*parts: Values) -> list[Values]:
     """Operands of + - * / %: bools count as ints, as in HLSL (`true + true` is 2)."""
-    return _promoted(*(p.astype(np.int64) if p.dtype == np.bool_ else p for p in parts))
+    return _promoted(*(p.promoted(INT) if p.kind == BOOL else p for p in parts))
 
 
 def _unary(expr: ast.UnaryOp, env: Env) -> Values:
     value = _evaluate(expr.operand, env)
     if expr.op == "!":
-        return np.asarray(value == 0)
+        return Value([x == 0 for x in value.items], BOOL)
     if expr.op == "~":
-        return np.asarray(~value.astype(np.int64))
+        return Value([~_as_int64(x) for x in value.items], INT)
     (value,) = _arithmetic(value)
     if expr.op == "-":
-        return np.negative(value)
+        negate = (lambda x: cv.wrap(-x)) if value.kind == INT else operator.neg
+        return Value([negate(x) for x in value.items], value.kind)
     if expr.op == "+":
         return value
     raise NotConstant(f"operator {expr.op!r} in a constant")
 
 
+def _as_int64(x: bool | int | float) -> int:
+    # A plain cast (numpy's astype), not HLSL's conversion: what `~` of any value computed.
+    return cv.int64_cast(x) if isinstance(x, float) else int(x)
+
+
 def _pair(left: Values, right: Values) -> tuple[Values, Values]:
     # A scalar splats; two vectors of different sizes truncate to the shorter, as HLSL does.
     if left.size == 1 or right.size == 1:
-        return np.broadcast_arrays(left, right)  # type: ignore[return-value]
+        size = right.size if left.size == 1 else left.size
+        return _splat(left, size), _splat(right, size)
     size = min(left.size, right.size)
-    return left[:size], right[:size]
+    return Value(left.items[:size], left.kind), Value(right.items[:size], right.kind)
 
 
-def _as_int(value: Values) -> npt.NDArray[np.int64]:
+def _splat(value: Values, size: int) -> Values:
+    return Value(value.items * size if value.size == 1 else value.items, value.kind)
+
+
+def _as_int(value: Values) -> Values:
     return as_kind(value, Kind.INT)
 
 
+def _apply(function: Callable[[Any, Any], Any], a: Values, b: Values, kind: str) -> Values:
+    """`function` of each pair of components (the operands have one size), as `kind`."""
+    return Value([function(x, y) for x, y in zip(a.items, b.items, strict=True)], kind)
+
+
+def _by_kind(
+    ints: Callable[[int, int], int], floats: Callable[[float, float], float]
+) -> Callable[[Values, Values], Values]:
+    """An arithmetic operator on two operands of one kind, int or float."""
+    return lambda a, b: _apply(ints if a.kind == INT else floats, a, b, a.kind)
+
+
 def _divide(a: Values, b: Values) -> Values:
-    if a.dtype != np.int64:
-        return np.divide(a, b)
-    if np.any(b == 0):
+    if a.kind != INT:
+        return _apply(cv.divide, a, b, FLOAT)
+    if any(y == 0 for y in b.items):
         raise NotConstant("an integer division by zero")
-    return np.abs(a) // np.abs(b) * np.sign(a) * np.sign(b)  # toward zero, as in C
+    return _apply(cv.int_divide, a, b, INT)  # toward zero, as in C
 
 
 def _remainder(a: Values, b: Values) -> Values:
-    if a.dtype == np.int64 and np.any(b == 0):
+    if a.kind == INT and any(y == 0 for y in b.items):
         raise NotConstant("an integer division by zero")
-    return np.fmod(a, b)  # C's remainder (the sign of the dividend), as HLSL's %
+    # C's remainder (the sign of the dividend), as HLSL's %
+    return _by_kind(cv.int_remainder, cv.fmod)(a, b)
 
 
-def _shift(op: Callable[[Any, Any], Any]) -> Callable[[Values, Values], Values]:
-    return lambda a, b: np.asarray(op(_as_int(a), _as_int(b) & 31))
+def _bitwise(function: Callable[[int, int], int]) -> Callable[[Values, Values], Values]:
+    return lambda a, b: _apply(function, _as_int(a), _as_int(b), INT)
 
 
-_ARITHMETIC: dict[str, Callable[[Values, Values], Any]] = {
-    "+": np.add,
-    "-": np.subtract,
-    "*": np.multiply,
+_ARITHMETIC: dict[str, Callable[[Values, Values], Values]] = {
+    "+": _by_kind(lambda x, y: cv.wrap(x + y), operator.add),
+    "-": _by_kind(lambda x, y: cv.wrap(x - y), operator.sub),
+    "*": _by_kind(lambda x, y: cv.wrap(x * y), operator.mul),
     "/": _divide,
     "%": _remainder,
 }
-_COMPARISONS: dict[str, Callable[[Values, Values], Any]] = {
-    "<": np.less,
-    ">": np.greater,
-    "<=": np.less_equal,
-    ">=": np.greater_equal,
-    "==": np.equal,
-    "!=": np.not_equal,
+_COMPARISONS: dict[str, Callable[[Any, Any], bool]] = {
+    "<": operator.lt,
+    ">": operator.gt,
+    "<=": operator.le,
+    ">=": operator.ge,
+    "==": operator.eq,
+    "!=": operator.ne,
     "&&": lambda a, b: (a != 0) & (b != 0),
     "||": lambda a, b: (a != 0) | (b != 0),
 }
-_BITWISE: dict[str, Callable[[Values, Values], Any]] = {
-    "|": lambda a, b: _as_int(a) | _as_int(b),
-    "&": lambda a, b: _as_int(a) & _as_int(b),
-    "^": lambda a, b: _as_int(a) ^ _as_int(b),
-    "<<": _shift(np.left_shift),
-    ">>": _shift(np.right_shift),
+_BITWISE: dict[str, Callable[[Values, Values], Values]] = {
+    "|": _bitwise(operator.or_),
+    "&": _bitwise(operator.and_),
+    "^": _bitwise(operator.xor),
+    "<<": _bitwise(lambda x, y: cv.wrap(x << (y & 31))),
+    ">>": _bitwise(lambda x, y: x >> (y & 31)),
 }
 
 
@@ -275,20 +304,34 @@ def _binary(expr: ast.BinaryOp, env: Env) -> Values:
 def _operator(expr: ast.BinaryOp, left_value: Values, right_value: Values) -> Values:
     left, right = _pair(left_value, right_value)
     if expr.op in _ARITHMETIC:
-        a, b = _arithmetic(left, right)
-        return np.asarray(_ARITHMETIC[expr.op](a, b))
+        return _ARITHMETIC[expr.op](*_arithmetic(left, right))
     if expr.op in _COMPARISONS:
         a, b = _promoted(left, right)
-        return np.asarray(_COMPARISONS[expr.op](a, b), dtype=np.bool_)
+        return _apply(_COMPARISONS[expr.op], a, b, BOOL)
     if expr.op in _BITWISE:
-        return np.asarray(_BITWISE[expr.op](left, right), dtype=np.int64)
+        return _BITWISE[expr.op](left, right)
     raise NotConstant(f"operator {expr.op!r} in a constant")
 
 
 def _conditional(expr: ast.Conditional, env: Env) -> Values:
     cond = _evaluate(expr.cond, env)
     then, otherwise = _pair(*_promoted(_evaluate(expr.then, env), _evaluate(expr.otherwise, env)))
-    return np.where(cond != 0, then, otherwise)
+    # The condition picks per component; one of a single component picks for all.
+    size = _common_size(cond.size, then.size, "the condition and the values of ?:")
+    picks = _splat(cond, size).items
+    then, otherwise = _splat(then, size), _splat(otherwise, size)
+    chosen = zip(picks, then.items, otherwise.items, strict=True)
+    return Value([t if p != 0 else o for p, t, o in chosen], then.kind)
+
+
+def _common_size(n: int, m: int, what: str) -> int:
+    """The size two operands broadcast to (one component splats), as numpy's; `what` names
+    them in the message when they do not fit."""
+    if n == m or m == 1:
+        return n
+    if n == 1:
+        return m
+    raise NotConstant(f"{what} have {n} and {m} components")
 
 
 def _convert(expr: ast.Convert, env: Env) -> Values:
@@ -310,72 +353,104 @@ def _member(expr: ast.Member, env: Env) -> Values:
     value = _evaluate(expr.obj, env)
     for letters in _SWIZZLE:
         if all(c in letters[: value.size] for c in expr.name):
-            return value[[letters.index(c) for c in expr.name]]
+            return Value([value.items[letters.index(c)] for c in expr.name], value.kind)
     raise NotConstant(f"member {expr.name!r} of a constant")
 
 
-def _saturate(x: Floats) -> Floats:
+def _saturate(x: float) -> float:
     # saturate(NaN) is 0, as on D3D10-class hardware.
-    return np.where(np.isnan(x), 0.0, np.clip(x, 0.0, 1.0))
+    return 0.0 if x != x else cv.clip(x, 0.0, 1.0)
 
 
-_UNARY_CALLS: dict[str, Callable[[Floats], Any]] = {
-    "abs": np.abs,
-    "sqrt": np.sqrt,
-    "rsqrt": lambda x: 1.0 / np.sqrt(x),
-    "sin": np.sin,
-    "cos": np.cos,
-    "tan": np.tan,
-    "asin": np.arcsin,
-    "acos": np.arccos,
-    "atan": np.arctan,
-    "sinh": np.sinh,
-    "cosh": np.cosh,
-    "tanh": np.tanh,
-    "exp": np.exp,
-    "exp2": np.exp2,
-    "log": np.log,
-    "log2": np.log2,
-    "log10": np.log10,
-    "floor": np.floor,
-    "ceil": np.ceil,
-    "trunc": np.trunc,
-    "round": np.rint,
-    "frac": lambda x: x - np.floor(x),
-    "sign": np.sign,
-    "radians": np.radians,
-    "degrees": np.degrees,
+def _length(x: list[float]) -> float:
+    return cv.sqrt(cv.total([v * v for v in x]))
+
+
+def _scaled(x: list[float], length: float) -> list[float]:
+    return [cv.divide(v, length) for v in x]
+
+
+# The math intrinsics, component by component; then those of whole vectors.
+_UNARY_CALLS: dict[str, Callable[[float], float]] = {
+    "abs": math.fabs,
+    "sqrt": cv.sqrt,
+    "rsqrt": lambda x: cv.divide(1.0, cv.sqrt(x)),
+    "sin": cv.sin,
+    "cos": cv.cos,
+    "tan": cv.tan,
+    "asin": cv.asin,
+    "acos": cv.acos,
+    "atan": cv.atan,
+    "sinh": cv.sinh,
+    "cosh": cv.cosh,
+    "tanh": cv.tanh,
+    "exp": cv.exp,
+    "exp2": cv.exp2,
+    "log": cv.log,
+    "log2": cv.log2,
+    "log10": cv.log10,
+    "floor": cv.floor,
+    "ceil": cv.ceil,
+    "trunc": cv.trunc,
+    "round": cv.rint,
+    "frac": lambda x: x - cv.floor(x),
+    "sign": cv.sign,
+    "radians": cv.radians,
+    "degrees": cv.degrees,
     "saturate": _saturate,
-    "normalize": lambda x: x / np.sqrt(np.sum(x * x)),
-    "length": lambda x: np.array([np.sqrt(np.sum(x * x))]),
 }
-_BINARY_CALLS: dict[str, Callable[[Floats, Floats], Any]] = {
-    "min": np.minimum,
-    "max": np.maximum,
-    "pow": np.power,
-    "atan2": np.arctan2,
-    "fmod": np.fmod,
-    "step": lambda edge, x: (x >= edge).astype(np.float64),
-    "dot": lambda a, b: np.array([np.sum(a * b)]),
-    "distance": lambda a, b: np.array([np.sqrt(np.sum((a - b) ** 2))]),
+_VECTOR_CALLS: dict[str, Callable[[list[float]], list[float]]] = {
+    "normalize": lambda x: _scaled(x, _length(x)),
+    "length": lambda x: [_length(x)],
+}
+_BINARY_CALLS: dict[str, Callable[[float, float], float]] = {
+    "min": cv.minimum,
+    "max": cv.maximum,
+    "pow": cv.power,
+    "atan2": cv.atan2,
+    "fmod": cv.fmod,
+    "step": lambda edge, x: 1.0 if x >= edge else 0.0,
+}
+_VECTOR_PAIR_CALLS: dict[str, Callable[[list[float], list[float]], list[float]]] = {
+    "dot": lambda a, b: [cv.total([x * y for x, y in zip(a, b, strict=True)])],
+    "distance": lambda a, b: [_length([x - y for x, y in zip(a, b, strict=True)])],
 }
 
 
 def _call(expr: ast.Call, env: Env) -> Values:
     # The math intrinsics work in float, as they do on D3D9 hardware.
-    args = [np.asarray(_evaluate(a, env), dtype=np.float64) for a in expr.args]
+    args = [_evaluate(a, env).promoted(FLOAT) for a in expr.args]
     name = expr.callee
-    if name in _UNARY_CALLS and len(args) == 1:
-        return np.asarray(_UNARY_CALLS[name](args[0]), dtype=np.float64)
-    if name in _BINARY_CALLS and len(args) == 2:
-        return np.asarray(_BINARY_CALLS[name](*_pair(*args)), dtype=np.float64)
+    if len(args) == 1 and (name in _UNARY_CALLS or name in _VECTOR_CALLS):
+        x = list(args[0].items)
+        one = _UNARY_CALLS.get(name)
+        return Value([one(v) for v in x] if one else _VECTOR_CALLS[name](x), FLOAT)
+    if len(args) == 2 and (name in _BINARY_CALLS or name in _VECTOR_PAIR_CALLS):
+        a, b = _pair(*args)
+        if name in _BINARY_CALLS:
+            return _apply(_BINARY_CALLS[name], a, b, FLOAT)
+        return Value(_VECTOR_PAIR_CALLS[name](list(a.items), list(b.items)), FLOAT)
     if name == "cross" and len(args) == 2 and args[0].size == args[1].size == 3:
-        return np.cross(args[0], args[1])
+        return Value(_cross(args[0].items, args[1].items), FLOAT)
     if name in ("lerp", "clamp") and len(args) == 3:
-        a, b = _pair(args[0], args[1])
-        c = np.broadcast_to(args[2], a.shape) if args[2].size == 1 else args[2][: a.size]
-        return a + c * (b - a) if name == "lerp" else np.minimum(np.maximum(a, b), c)
+        return _three(name, *args)
     raise NotConstant(f"a call of {name!r} is not a constant expression")
+
+
+def _cross(a: tuple[Any, ...], b: tuple[Any, ...]) -> list[float]:
+    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+
+def _three(name: str, x: Floats, y: Floats, t: Floats) -> Floats:
+    """lerp(a, b, t) and clamp(x, low, high): the first two paired, the third splatted or cut
+    to their size."""
+    a, b = _pair(x, y)
+    c = _splat(t, a.size) if t.size == 1 else Value(t.items[: a.size], FLOAT)
+    size = _common_size(a.size, c.size, f"the arguments of {name!r}")
+    triples = zip(_splat(a, size).items, _splat(b, size).items, _splat(c, size).items, strict=True)
+    if name == "lerp":
+        return Value([p + s * (q - p) for p, q, s in triples], FLOAT)
+    return Value([cv.minimum(cv.maximum(p, q), s) for p, q, s in triples], FLOAT)
 
 
 _EVALUATORS: dict[type, Callable[[Any, Env], Values]] = {

@@ -14,6 +14,7 @@ import fxcompat
 from fxcompat import ast
 from fxcompat.compiler import compile_effect
 from fxcompat.constfold import IndexOutOfRange, NotConstant, constant_int, constant_value
+from fxcompat.constvalue import BOOL, INT, Value, as_value
 from fxcompat.content import TextureData
 from fxcompat.content.primitives import clip_quad
 from fxcompat.diagnostics import Code, FxError
@@ -42,19 +43,19 @@ def literal(value: int | float | bool) -> ast.Literal:
 
 def test_folding_keeps_hlsl_kinds() -> None:
     div = ast.BinaryOp("/", literal(7), literal(2))
-    assert constant_value(div).tolist() == [3] and constant_value(div).dtype == np.int64
+    assert constant_value(div).tolist() == [3] and constant_value(div).kind == INT
     assert constant_value(ast.BinaryOp("/", literal(7), literal(2.0))).tolist() == [3.5]
     assert constant_value(ast.BinaryOp("/", literal(-7), literal(2))).tolist() == [-3]  # as C
     assert constant_value(ast.BinaryOp("%", literal(-7), literal(2))).tolist() == [-1]
     assert constant_value(ast.UnaryOp("-", literal(True))).tolist() == [-1]
     assert constant_value(ast.BinaryOp("+", literal(True), literal(True))).tolist() == [2]
-    assert constant_value(ast.BinaryOp("<", literal(1), literal(2))).dtype == np.bool_
+    assert constant_value(ast.BinaryOp("<", literal(1), literal(2))).kind == BOOL
     with pytest.raises(NotConstant, match="integer division by zero"):
         constant_value(ast.BinaryOp("/", literal(1), literal(0)))
 
 
 def test_indexing_reads_the_element_and_says_which_array_is_too_short() -> None:
-    env = {"Table": np.array([4, 5, 6]), "Rows": np.arange(6.0).reshape(3, 2)}
+    env = {"Table": Value((4, 5, 6), INT), "Rows": as_value(np.arange(6.0).reshape(3, 2))}
     index = ast.Index(ast.Name("Table"), ast.BinaryOp("-", literal(3), literal(1)))
     assert constant_int(index, env) == 6
     row = ast.Index(ast.Index(ast.Name("Rows"), literal(2)), literal(1))

@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from fxcompat.compiler import compile_effect
+from fxcompat.constvalue import FLOAT, Value
 from fxcompat.diagnostics import Code, DiagnosticSink, FxError, Severity
 from fxcompat.effect import Color, EffectModel, Reference, build
 from fxcompat.effect.states import RENDER_STATES, filter_parts, normalize, render_state
@@ -453,7 +454,8 @@ def test_parameter_defaults_are_evaluated_as_constants() -> None:
     np.testing.assert_array_equal(d["Splat"], [0.5, 0.5, 0.5, 0.5])
     np.testing.assert_array_equal(d["Pairs"], [[1, 2], [3, 4], [-5, 6]])
     scale = d["Scale"]
-    assert isinstance(scale, np.ndarray) and scale.shape == (4, 4) and scale.dtype == np.float64
+    assert isinstance(scale, Value) and scale.shape == (4, 4) and scale.kind == FLOAT
+    assert np.asarray(scale).dtype == np.float64  # the array the runtime makes of it
     np.testing.assert_array_equal(scale[3], [1, 2, 3, 1])  # row 3 = translation, row-major
     np.testing.assert_array_equal(d["M23"], [[1, 2, 3], [4, 5, 6]])
     np.testing.assert_array_equal(d["Count"], 2.0)

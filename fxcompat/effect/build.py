@@ -14,8 +14,6 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 from typing import Any
 
-import numpy as np
-
 from fxcompat import ast
 from fxcompat.constfold import (
     IndexOutOfRange,
@@ -25,6 +23,7 @@ from fxcompat.constfold import (
     constant_array,
     constant_int,
 )
+from fxcompat.constvalue import FLOAT, Value
 from fxcompat.diagnostics import Code, DiagnosticSink
 from fxcompat.effect.constants import annotation_value, compile_argument, shape_value
 from fxcompat.effect.model import (
@@ -176,7 +175,7 @@ def _remember_constant(parameter: Parameter, env: dict[str, Values]) -> None:
     # Later initializers, compile arguments and shader indices may use a const or static
     # global's value (`float TwoPi = PI * 2;`), in its shape and kind.
     constant = "const" in parameter.storage or "static" in parameter.storage
-    if constant and isinstance(parameter.default, np.ndarray):
+    if constant and isinstance(parameter.default, Value):
         env[parameter.name] = as_kind(parameter.default, kind_of(parameter.type))
 
 
@@ -497,6 +496,6 @@ def _missing_arguments(
             "it reads 0"
         )
         context.sink.warn(Code.UNSUPPORTED, message, node.span)
-        zero = shape_value(np.zeros(1), symbol.type)
+        zero = shape_value(Value((0.0,), FLOAT), symbol.type)
         values.append(CompileArgument("0", zero, 0))
     return values

@@ -14,11 +14,11 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-import numpy as np
-
 from fxcompat import ast
+from fxcompat import constvalue as cv
 from fxcompat.constfold import Env, Floats, NotConstant, Values, constant_array, constant_value
 from fxcompat.constfold import value_shape as value_shape
+from fxcompat.constvalue import FLOAT, Value
 from fxcompat.effect.model import AnnotationValue, CompileArgument, DefaultValue, Number
 from fxcompat.types import (
     STRING,
@@ -39,23 +39,23 @@ from fxcompat.types import (
 def convert_kind(values: Floats, kind: Kind) -> Floats:
     """Components converted to a scalar kind: ints truncate toward zero, bools are != 0."""
     if kind in (Kind.INT, Kind.UINT):
-        return np.asarray(np.trunc(values), dtype=np.float64)
+        return Value([cv.trunc(x) for x in values.items], FLOAT, values.shape)
     if kind is Kind.BOOL:
-        return np.asarray(values != 0, dtype=np.float64)
+        return Value([float(x != 0) for x in values.items], FLOAT, values.shape)
     return values
 
 
 def shape_value(values: Floats, t: Type) -> DefaultValue:
     """Deal flat component values out to type `t` (a single value splats to every component).
 
-    >>> shape_value(np.array([1.0, 2.0, 3.0, 4.0]), Matrix(Kind.FLOAT, 2, 2)).tolist()
+    >>> shape_value(Value((1.0, 2.0, 3.0, 4.0), FLOAT), Matrix(Kind.FLOAT, 2, 2)).tolist()
     [[1.0, 2.0], [3.0, 4.0]]
     """
     count = component_count(t)
     if count == 0:
         raise NotConstant(f"a {t} has no numeric value")
     if values.size == 1 and count > 1:
-        values = np.full(count, values[0])
+        values = Value(values.items * count, values.kind)
     if values.size < count:
         raise NotConstant(f"a {t} needs {count} values, the initializer gives {values.size}")
     return _deal(values, 0, t)[0]
@@ -78,11 +78,11 @@ def _deal(values: Floats, offset: int, t: Type) -> tuple[DefaultValue, int]:
             items.append(item)
         return tuple(items), offset
     count = component_count(t)
-    chunk = values[offset : offset + count]
+    chunk = Value(values.items[offset : offset + count], values.kind)
     kind = kind_of(t)
     if kind is not None:
         chunk = convert_kind(chunk, kind)
-    return chunk.reshape(value_shape(t)).astype(np.float64), offset + count
+    return chunk.promoted(FLOAT).reshape(value_shape(t)), offset + count
 
 
 # ---- annotations and compile arguments -----------------------------------------------------
@@ -98,7 +98,8 @@ def annotation_value(t: Type | None, expr: Any) -> AnnotationValue:
         raise NotConstant(f"annotations of type {t or 'unknown'} are not supported")
     if isinstance(expr, ast.StringLiteral):
         raise NotConstant(f"a {t} annotation cannot hold a string")
-    values = np.asarray(shape_value(constant_array(expr), t))
+    values = shape_value(constant_array(expr), t)
+    assert isinstance(values, Value)  # a scalar, vector or matrix
     python = _PYTHON_SCALAR[t.kind]
     if isinstance(t, Scalar):
         return python(values.item())
@@ -134,7 +135,7 @@ def compile_argument(expr: Any, text: str, t: Type | None, env: Env) -> CompileA
     entry parameter of type `t` (None when the entry has no such parameter): its value shaped
     to `t`, and the value as written."""
     values = constant_value(expr, env)
-    shaped = shape_value(np.asarray(values, dtype=np.float64), t) if t is not None else None
+    shaped = shape_value(values.promoted(FLOAT), t) if t is not None else None
     named = expr.ident if isinstance(expr, ast.Name) else None
     return CompileArgument(text, shaped, written_value(values, expr, env), constant=named)
 
@@ -142,12 +143,9 @@ def compile_argument(expr: Any, text: str, t: Type | None, env: Env) -> CompileA
 def written_value(values: Values, expr: Any, env: Env) -> Any:
     """A constant as plain data in the kinds it was written in: `2` an int, `true` a bool,
     `float2(1, 0)` a list of floats, a named array its nested lists."""
-    plain = [_PLAIN[values.dtype.kind](v) for v in values.tolist()]
+    plain = list(values.items)  # Python bools, ints or floats, by the kind
     if isinstance(expr, ast.Name) and expr.ident in env:
-        shape = np.shape(env[expr.ident])
+        shape = env[expr.ident].shape
         if len(shape) > 1:
-            return np.asarray(plain, dtype=object).reshape(shape).tolist()
+            return Value(plain, values.kind, shape).tolist()
     return plain[0] if len(plain) == 1 else plain
-
-
-_PLAIN: dict[str, Callable[[Any], Number]] = {"b": bool, "i": int, "f": float}

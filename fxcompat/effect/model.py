@@ -13,9 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 from typing import Any, NamedTuple, TypeAlias
 
-import numpy as np
-import numpy.typing as npt
-
+from fxcompat.constvalue import Value
 from fxcompat.effect.states import ValueType, normalize
 from fxcompat.source import Span
 from fxcompat.types import Sampler, Texture, Type
@@ -24,12 +22,10 @@ Number = bool | int | float
 # An annotation's value converted to its declared type: str for `string`, a Python scalar for
 # bool/int/float, a tuple for a vector, a tuple of row tuples for a matrix.
 AnnotationValue: TypeAlias = str | Number | tuple[Number, ...] | tuple[tuple[Number, ...], ...]
-# A parameter default: float64 arrays for numeric types (shape () scalar, (n,) vector, (r, c)
-# matrix in HLSL row order, (k, ...) arrays), a dict by field for a struct, a tuple of those
-# for an array of structs, str for a `string` global.
-DefaultValue: TypeAlias = (
-    "npt.NDArray[np.float64] | dict[str, DefaultValue] | tuple[DefaultValue, ...] | str"
-)
+# A parameter default: a float `Value` for numeric types (shape () scalar, (n,) vector, (r, c)
+# matrix in HLSL row order, (k, ...) arrays; `np.asarray` makes it the float64 array), a dict
+# by field for a struct, a tuple of those for an array of structs, str for a `string` global.
+DefaultValue: TypeAlias = "Value | dict[str, DefaultValue] | tuple[DefaultValue, ...] | str"
 
 
 class Color(NamedTuple):

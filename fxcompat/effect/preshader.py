@@ -24,8 +24,6 @@ import math
 from collections.abc import Callable, Mapping
 from typing import Any
 
-import numpy as np
-
 from fxcompat import ast
 from fxcompat.constfold import (
     IndexOutOfRange,
@@ -35,6 +33,7 @@ from fxcompat.constfold import (
     constant_int,
     value_shape,
 )
+from fxcompat.constvalue import Value, as_value
 from fxcompat.diagnostics import Code, FxError
 from fxcompat.effect.model import (
     Parameter,
@@ -114,10 +113,11 @@ def list_variants(
 
 
 def select(p: Pass, value_of: ValueOf) -> PassVariant:
-    """The variant of `p` the current parameter values pick (`value_of(name)` gives one);
-    an index outside its array is an FxError naming the selecting parameters' values."""
+    """The variant of `p` the current parameter values pick (`value_of(name)` gives one, a
+    numpy array as the runtime holds it, or Python numbers); an index outside its array is an
+    FxError naming the selecting parameters' values."""
     names = {name for c in p.choices for name in c.parameters}
-    env = {name: np.asarray(value_of(name)) for name in names}
+    env = {name: as_value(value_of(name)) for name in names}
     fixed = (p.vertex if not _chosen(p, "vs") else None, p.pixel if not _chosen(p, "ps") else None)
     try:
         key = _key(p.choices, env)
@@ -132,9 +132,9 @@ def select(p: Pass, value_of: ValueOf) -> PassVariant:
 def default_value(parameter: Parameter) -> Values:
     """A parameter's default in its value shape and kind (zeros without an initializer)."""
     default = parameter.default
-    if not isinstance(default, np.ndarray):
-        default = np.zeros(value_shape(parameter.type))
-    return as_kind(np.asarray(default), kind_of(parameter.type))
+    if not isinstance(default, Value):
+        default = Value.zeros(value_shape(parameter.type))
+    return as_kind(default, kind_of(parameter.type))
 
 
 # ---- evaluation ---------------------------------------------------------------------------
@@ -202,7 +202,7 @@ def _draw_error(p: Pass, exc: _Unpicked, env: Mapping[str, Values]) -> FxError:
 
 
 def _number_text(value: Values) -> str:
-    item = value.reshape(-1)[0].item()
+    item = value.items[0]
     if isinstance(item, bool):
         return "true" if item else "false"
     return str(int(item)) if float(item).is_integer() else str(item)
@@ -240,7 +240,7 @@ def _index_lengths(choice: ShaderChoice, values: Mapping[str, Values]) -> list[t
     env = {**choice.constants, **values}
     for node in ast.walk(choice.selector):
         if isinstance(node, ast.Index) and isinstance(node.obj, ast.Name):
-            shape = np.shape(env.get(node.obj.ident, ()))
+            shape = env[node.obj.ident].shape if node.obj.ident in env else ()
             if shape:
                 found += [(n.ident, shape[0]) for n in _names(node.index)]
     return found
@@ -259,7 +259,7 @@ def _assignments(free: list[tuple[str, list[int]]]) -> list[tuple[tuple[str, int
 
 
 def _scalar(parameter: Parameter, value: int) -> Values:
-    return as_kind(np.array(value), kind_of(parameter.type))
+    return as_kind(Value.scalar(value), kind_of(parameter.type))
 
 
 __all__ = [

@@ -14,8 +14,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
-import numpy as np
-
+from fxcompat.constvalue import BOOL, INT, Value, int64_cast
 from fxcompat.effect.model import (
     Annotation,
     Color,
@@ -224,12 +223,12 @@ def _default_data(value: DefaultValue, t: Type) -> Any:
         return {f.name: _default_data(value[f.name], f.type) for f in t.fields}
     if isinstance(value, tuple) and isinstance(t, Array):
         return [_default_data(v, t.element) for v in value]
-    if isinstance(value, np.ndarray):
+    if isinstance(value, Value):
         kind = kind_of(t)
         if kind is Kind.BOOL:
-            return (value != 0).tolist()
-        if kind in (Kind.INT, Kind.UINT):
-            return value.astype(np.int64).tolist()
+            return Value([x != 0 for x in value.items], BOOL, value.shape).tolist()
+        if kind in (Kind.INT, Kind.UINT):  # the floats a default holds, cast as numpy casts
+            return Value([int64_cast(x) for x in value.items], INT, value.shape).tolist()
         return _plain(value.tolist())
     return value
 

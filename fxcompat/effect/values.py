@@ -14,8 +14,6 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
-import numpy as np
-
 from fxcompat import ast
 from fxcompat.constfold import Env, NotConstant, constant_array
 from fxcompat.diagnostics import Code
@@ -119,7 +117,7 @@ def _number(expr: Any, env: Env) -> float:
     values = constant_array(expr, env)
     if values.size != 1:
         raise BadValue(f"expected one number, not {values.size}")
-    return float(values[0])
+    return float(values.items[0])
 
 
 def _integer(t: ValueType, expr: Any, env: Env) -> int:
@@ -196,22 +194,22 @@ def _flags(t: ValueType, expr: Any, env: Env) -> frozenset[str]:
 def _color(t: ValueType, expr: Any, env: Env) -> Color:
     if isinstance(expr, ast.Literal) and expr.kind == "int":
         return Color.from_argb(int(expr.value) & 0xFFFFFFFF)
-    values = constant_array(expr, env)
-    if values.size == 3:
-        values = np.append(values, 1.0)
-    if values.size != 4:
-        raise BadValue(f"a colour needs 3 or 4 components, not {values.size}")
+    values = constant_array(expr, env).items
+    if len(values) == 3:
+        values = (*values, 1.0)
+    if len(values) != 4:
+        raise BadValue(f"a colour needs 3 or 4 components, not {len(values)}")
     r, g, b, a = (float(v) for v in values)
     return Color(r, g, b, a)
 
 
 def _floats(t: ValueType, expr: Any, env: Env) -> tuple[float, ...]:
-    values = constant_array(expr, env)
-    wanted = {ValueKind.VECTOR: t.size, ValueKind.MATRIX: 16}.get(t.kind, values.size)
-    if values.size == 1 and wanted > 1:
-        values = np.full(wanted, values[0])
-    if values.size != wanted or wanted == 0:
-        raise BadValue(f"expected {wanted} components, not {values.size}")
+    values = constant_array(expr, env).items
+    wanted = {ValueKind.VECTOR: t.size, ValueKind.MATRIX: 16}.get(t.kind, len(values))
+    if len(values) == 1 and wanted > 1:
+        values = values * wanted
+    if len(values) != wanted or wanted == 0:
+        raise BadValue(f"expected {wanted} components, not {len(values)}")
     return tuple(float(v) for v in values)
 
 

@@ -23,9 +23,8 @@ import re
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
-import numpy as np
-
 from fxcompat import ast
+from fxcompat.constvalue import Value
 from fxcompat.diagnostics import Code, DiagnosticSink
 from fxcompat.effect.model import CompileArgument
 from fxcompat.glsl.lower import array_suffix, float_text, glsl_type
@@ -420,6 +419,7 @@ class EntryWrapper:
             self.sink.error(Code.UNSUPPORTED, f"a compile argument of struct type '{t}'",
                             self.span)  # fmt: skip
             return glsl_type(t, self.struct_names) + "(0)"
+        assert isinstance(arg.value, Value)  # the builder folded it to the entry's type
         return _constant(arg.value, t)
 
     def vertex_main(self, interface: Interface) -> tuple[list[str], list[str]]:
@@ -611,12 +611,12 @@ def alpha_test_condition(function: str, reference: int) -> str:
     return f"{alpha} {op} {float_text(float(reference))}"
 
 
-def _constant(value: object, t: Type) -> str:
+def _constant(value: Value, t: Type) -> str:
     """A constant of type `t` in GLSL: `vec2(1.0, 0.5)`, `vec2[2](vec2(...), vec2(...))`."""
     if isinstance(t, Array):
-        items = [_constant(v, t.element) for v in np.asarray(value)]
+        items = [_constant(v, t.element) for v in value]
         return f"{glsl_type(t.element)}{array_suffix(t)}({', '.join(items)})"
-    values = np.asarray(value).reshape(-1).tolist()
+    values = value.items
     kind = t.kind if isinstance(t, Scalar | Vector | Matrix) else Kind.FLOAT
     if kind is Kind.BOOL:
         parts = ["true" if float(v) else "false" for v in values]

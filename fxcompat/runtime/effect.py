@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 
 from fxcompat.compiler import CompiledEffect
+from fxcompat.constvalue import to_numpy
 from fxcompat.content import MeshData, TextureData, build_vertex_channels
 from fxcompat.content.mesh import require_something_to_draw
 from fxcompat.diagnostics import Code, DiagnosticSink, FxError
@@ -51,6 +52,9 @@ class EffectParameter:
         # For a sampler: the texture parameter its state names (`Texture = <T>`), if any.
         self.sampler_texture = sampler_texture
         self._value: Any = None
+        # The initializer's value as the runtime holds values: numpy arrays (the model keeps
+        # it as plain `constvalue.Value`s, which compiling needs no numpy for).
+        self._default: Any = to_numpy(declaration.default)
         self.version = 0  # bumped on every set, so cached GL textures know when to re-upload
         self._bytes: tuple[int, dict[tuple[Any, ...], bytes]] | None = None  # version, by leaf
 
@@ -64,8 +68,8 @@ class EffectParameter:
         """The value set, else the initializer's default, else zeros (textures: None)."""
         if self._value is not None:
             return self._value
-        if self.declaration.default is not None:
-            return self.declaration.default
+        if self._default is not None:
+            return self._default
         if isinstance(self.type, Texture | Sampler):
             return None
         return zero_value(self.type)

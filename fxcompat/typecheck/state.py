@@ -14,10 +14,9 @@ from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from typing import Any
 
-import numpy as np
-
 from fxcompat import ast, constfold
 from fxcompat.constfold import NotConstant, Values, as_kind, value_shape
+from fxcompat.constvalue import Value
 from fxcompat.diagnostics import Code, DiagnosticSink
 from fxcompat.suggest import did_you_mean, keyword_hint
 from fxcompat.typecheck.calls import Match
@@ -259,7 +258,7 @@ class CheckerState:
         except NotConstant:
             return
         if values.size == 1 and count > 1:
-            values = np.repeat(values, count)
+            values = Value(values.items * count, values.kind)
         if values.size != count:
             return
         shaped = as_kind(values, kind_of(symbol.type)).reshape(value_shape(symbol.type))
