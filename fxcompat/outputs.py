@@ -13,10 +13,7 @@ import json
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Any
-
-import numpy as np
-import numpy.typing as npt
+from typing import TYPE_CHECKING, Any
 
 from fxcompat.compiler import CompiledEffect
 from fxcompat.diagnostics import Code, FxError
@@ -28,6 +25,10 @@ from fxcompat.files import (
 )
 from fxcompat.glsl import PassGLSL
 from fxcompat.glsl.interface import POINT_CLIP_UNIFORM, POINT_SPRITE_UNIFORM
+
+if TYPE_CHECKING:  # images come from a render; writing a translation needs no numpy
+    import numpy as np
+    import numpy.typing as npt
 
 
 def translation_files(compiled: CompiledEffect) -> dict[str, str]:
@@ -83,6 +84,8 @@ def image_bytes(image: npt.NDArray[Any], fmt: str) -> bytes:
     """An (h, w, 4) image encoded: uint8 as PNG, or any dtype as a .npy array."""
     buffer = io.BytesIO()
     if fmt == "npy":
+        import numpy as np
+
         np.save(buffer, image, allow_pickle=False)
     else:
         from PIL import Image

@@ -11,8 +11,6 @@ from __future__ import annotations
 import functools
 from typing import TYPE_CHECKING, Any
 
-import numpy as np
-import numpy.typing as npt
 from lark import Lark
 from lark.exceptions import UnexpectedInput
 
@@ -76,9 +74,8 @@ def _check_size(pre: Preprocessed) -> None:
     text = pre.text
     if text.count("(") + text.count("[") + text.count("{") <= MAX_NESTING:
         return  # too few brackets to nest that deep: skip the scan
-    depth = _bracket_depths(text)
-    if depth.size and depth.max() > MAX_NESTING:
-        offset = int(np.argmax(depth > MAX_NESTING))
+    offset = _too_deep_at(text)
+    if offset is not None:
         message = f"brackets nested deeper than {MAX_NESTING} levels"
         raise FxError.at(Code.SYNTAX, message, _span_at(pre, offset))
 
@@ -90,15 +87,30 @@ def _span_at(pre: Preprocessed, offset: int) -> Span:
     return pre.line_map.span(line, col)
 
 
-def _bracket_depths(text: str) -> npt.NDArray[np.int64]:
-    """Running nesting depth of ( [ { at every character (vectorized; inputs can be large)."""
-    codes = np.frombuffer(text.encode("latin-1", "replace"), dtype=np.uint8)
-    steps = np.isin(codes, _OPENERS).astype(np.int64) - np.isin(codes, _CLOSERS)
-    return np.cumsum(steps)
+def _too_deep_at(text: str) -> int | None:
+    """The offset of the first bracket ( [ { that opens a level deeper than MAX_NESTING.
+
+    Inputs can be large, so most of the text is counted, not walked: a stretch of no more
+    characters than the levels left cannot go too deep, and `bytes.count` gives its depth."""
+    data = text.encode("latin-1", "replace").translate(_AS_PARENTHESES)
+    depth = start = 0
+    while start < len(data):
+        end = min(start + max(MAX_NESTING - depth, _STRETCH), len(data))
+        opened = data.count(b"(", start, end)
+        if depth + opened <= MAX_NESTING:
+            depth += opened - data.count(b")", start, end)
+        else:  # it might go too deep: walk it
+            for offset in range(start, end):
+                depth += _STEPS[data[offset]]
+                if depth > MAX_NESTING:
+                    return offset
+        start = end
+    return None
 
 
-_OPENERS = np.frombuffer(b"([{", dtype=np.uint8)
-_CLOSERS = np.frombuffer(b")]}", dtype=np.uint8)
+_AS_PARENTHESES = bytes.maketrans(b"[{]}", b"(())")
+_STEPS = [1 if c == ord("(") else -1 if c == ord(")") else 0 for c in range(256)]
+_STRETCH = 64  # characters walked at least at once near the limit
 
 
 def _too_deep(pre: Preprocessed) -> FxError:
