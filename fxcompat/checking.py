@@ -22,7 +22,7 @@ from pathlib import Path
 from typing import Any
 
 from fxcompat.batch import TIMEOUT, default_jobs, find_files, run_tasks
-from fxcompat.compiler import compile_effect
+from fxcompat.compiler import CompiledEffect, compile_effect
 from fxcompat.diagnostics import (
     Code,
     Diagnostic,
@@ -106,33 +106,39 @@ def check_file(task: CheckTask) -> FileCheck:
     except Exception as exc:  # a bug in fxcompat: this file is reported, the rest go on
         message = f"internal error in fxcompat ({type(exc).__name__}: {exc}); please report it"
         return _result(task, [Diagnostic(Severity.ERROR, Code.INTERNAL, message)])
-    from fxcompat.runtime import Effect
+    from fxcompat.runtime.states import resolve_pass_states
 
     ctx, renderer, why = gl_context()
-    effect = Effect(compiled, ctx)  # made for the passes' render states; draws nothing
+    model = compiled.model
     sink = DiagnosticSink()
+    states = DiagnosticSink()  # what the runtime says of the passes' render states
     techniques = []
-    for technique in effect.techniques:
+    for technique in model.techniques:
         passes = []
         for p in technique.passes:
-            if is_fixed_function(p.model):  # warned about when translated; nothing to link
+            if is_fixed_function(p):  # warned about when translated; nothing to link
                 passes.append((p.name, FIXED_FUNCTION))
                 continue
+            resolve_pass_states(p, states, model.state_objects)
             # A pass whose shaders parameters pick has a program per variant: each is linked.
             for glsl in compiled.translation.variants_of(technique.name, p.name):
-                status = NOT_COMPILED if ctx is None else _link(effect, glsl, p.model.span, sink)
+                status = NOT_COMPILED if ctx is None else _link(ctx, compiled, glsl, p.span, sink)
                 label = f"{p.name} [{glsl.variant.label}]" if glsl.variant else p.name
                 passes.append((label, status))
         techniques.append((technique.name, tuple(passes)))
-    return _result(task, [*sink.items, *effect.warnings], tuple(techniques), renderer, why)
+    found = [*sink.items, *compiled.warnings, *states.items]
+    return _result(task, found, tuple(techniques), renderer, why)
 
 
-def _link(effect: Any, glsl: Any, span: Any, sink: DiagnosticSink) -> str:
+def _link(ctx: Any, compiled: CompiledEffect, glsl: Any, span: Any, sink: DiagnosticSink) -> str:
     """Compile and link one pass's GLSL in the driver; its errors go to `sink`."""
+    from fxcompat.runtime.context import driver_error
+
     try:
-        program = effect.ctx.program(vertex_shader=glsl.vertex, fragment_shader=glsl.fragment)
+        program = ctx.program(vertex_shader=glsl.vertex, fragment_shader=glsl.fragment)
     except Exception as exc:  # moderngl reports the driver's compile and link logs so
-        for d in effect.driver_error(str(exc), span).diagnostics:
+        files = compiled.preprocessed.files
+        for d in driver_error(files, str(exc), span).diagnostics:
             sink.add(d)
         return REJECTED
     program.release()

@@ -1,5 +1,6 @@
 """The one place an OpenGL context is made: a headless EGL context (Mesa llvmpipe on a CPU
-machine, the GPU's EGL where there is one), created lazily and shared by the process.
+machine, the GPU's EGL where there is one), created lazily and shared by the process; and what
+its driver says when it rejects a shader, located in the effect (`driver_error`).
 
 moderngl is imported here and only when a context is first needed, so translating effects works
 on a machine without EGL, and a missing driver is a plain `FxError`, not an ImportError.
@@ -8,9 +9,12 @@ on a machine without EGL, and a missing driver is a plain `FxError`, not an Impo
 from __future__ import annotations
 
 import functools
+import re
+from collections.abc import Sequence
 from typing import Any
 
 from fxcompat.diagnostics import Code, FxError
+from fxcompat.source import SourceFile, Span
 
 REQUIRED_VERSION = 330
 
@@ -43,3 +47,33 @@ def renderer_name(ctx: Any) -> str:
     """'vendor renderer (version)' of a context, for reports."""
     info = ctx.info
     return f"{info['GL_RENDERER']} ({info['GL_VERSION']})"
+
+
+# Where drivers put (file id, line) in a compile log: Mesa `0:12(5): error`, NVIDIA `0(12) :`.
+_DRIVER_LINES = (re.compile(r"\b(\d+):(\d+)\(\d+\)"), re.compile(r"\b(\d+)\((\d+)\) :"))
+
+
+def driver_error(
+    files: Sequence[SourceFile], message: str, fallback: Span | None = None
+) -> FxError:
+    """A driver compile/link error located in the .fx file (`files`: the preprocessed
+    effect's, the main file first, as the GLSL's `#line` directives number them).
+
+    The GLSL carries `#line <fx line> <file id>` before every statement, so the driver's
+    `file:line` (Mesa's `0:12(5):`, NVIDIA's `0(12) :`) is the effect's own; the column
+    is the statement's first character on that line, since GLSL columns are not the
+    effect's. Errors with no line (a link error) are placed at `fallback`, the pass.
+    """
+    span = fallback
+    for pattern in _DRIVER_LINES:
+        match = pattern.search(message)
+        if match and int(match.group(1)) < len(files):
+            source = files[int(match.group(1))]
+            line = int(match.group(2))
+            text = source.line(line)
+            span = Span.point(source, line, len(text) - len(text.lstrip()) + 1)
+            break
+    lines = [line.strip() for line in message.strip().splitlines() if line.strip()]
+    errors = [line for line in lines if "error" in line.lower()]
+    first = errors[0] if errors else (lines[-1] if lines else "")
+    return FxError.at(Code.DRIVER, f"the OpenGL driver rejected the shader: {first}", span)

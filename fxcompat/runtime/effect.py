@@ -10,7 +10,6 @@ list (`runtime.points`: sizes, sprites and clipping as D3D9's). Matrices are num
 
 from __future__ import annotations
 
-import re
 from collections.abc import Iterator
 from typing import Any
 
@@ -32,16 +31,13 @@ from fxcompat.glsl.interface import (
     UniformLeaf,
 )
 from fxcompat.runtime import states as st
-from fxcompat.runtime.context import shared_context
+from fxcompat.runtime.context import driver_error, shared_context
 from fxcompat.runtime.points import draws_sprites, point_draw, triangle_draw
 from fxcompat.runtime.textures import GpuTexture, check_dimension, make_sampler, upload_texture
 from fxcompat.runtime.values import checked_value, value_at, value_bytes, zero_value
 from fxcompat.source import Span
 from fxcompat.suggest import did_you_mean
 from fxcompat.types import Array, Sampler, Texture
-
-# Where drivers put (file id, line) in a compile log: Mesa `0:12(5): error`, NVIDIA `0(12) :`.
-_DRIVER_LINES = (re.compile(r"\b(\d+):(\d+)\(\d+\)"), re.compile(r"\b(\d+)\((\d+)\) :"))
 
 
 class EffectParameter:
@@ -487,27 +483,9 @@ class Effect:
         return texture
 
     def driver_error(self, message: str, fallback: Span | None = None) -> FxError:
-        """A driver compile/link error located in the .fx file.
-
-        The GLSL carries `#line <fx line> <file id>` before every statement, so the driver's
-        `file:line` (Mesa's `0:12(5):`, NVIDIA's `0(12) :`) is the effect's own; the column
-        is the statement's first character on that line, since GLSL columns are not the
-        effect's. Errors with no line (a link error) are placed at `fallback`, the pass.
-        """
-        files = self.compiled.preprocessed.files
-        span = fallback
-        for pattern in _DRIVER_LINES:
-            match = pattern.search(message)
-            if match and int(match.group(1)) < len(files):
-                source = files[int(match.group(1))]
-                line = int(match.group(2))
-                text = source.line(line)
-                span = Span.point(source, line, len(text) - len(text.lstrip()) + 1)
-                break
-        lines = [line.strip() for line in message.strip().splitlines() if line.strip()]
-        errors = [line for line in lines if "error" in line.lower()]
-        first = errors[0] if errors else (lines[-1] if lines else "")
-        return FxError.at(Code.DRIVER, f"the OpenGL driver rejected the shader: {first}", span)
+        """A driver compile/link error located in the .fx file (see `context.driver_error`);
+        one with no line (a link error) is placed at `fallback`, the pass."""
+        return driver_error(self.compiled.preprocessed.files, message, fallback)
 
     def clone(self) -> Effect:
         twin = Effect(self.compiled, self._ctx)
