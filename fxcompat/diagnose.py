@@ -72,7 +72,8 @@ def image_score(image: Image, clear: Sequence[float]) -> tuple[float, int]:
 def _covered(rgb: npt.NDArray[np.uint8], clear: Sequence[float]) -> npt.NDArray[np.bool_]:
     """Where an 8-bit RGB image differs from the clear colour."""
     background = np.rint(np.clip(np.asarray(clear[:3], np.float64), 0, 1) * 255)
-    return np.any(rgb != background.astype(np.uint8), axis=2)
+    covered: npt.NDArray[np.bool_] = np.any(rgb != background.astype(np.uint8), axis=2)
+    return covered
 
 
 def meaningful(image: Image, clear: Sequence[float]) -> bool:

@@ -13,10 +13,9 @@ from __future__ import annotations
 from collections.abc import Iterator, Mapping
 from typing import Any
 
-import numpy as np
-
 from fxcompat import ast, constfold
 from fxcompat.constfold import NotConstant, Values, as_kind, value_shape
+from fxcompat.constvalue import Value
 from fxcompat.diagnostics import Code, DiagnosticSink
 from fxcompat.records import record
 from fxcompat.suggest import did_you_mean, keyword_hint
@@ -259,7 +258,7 @@ class CheckerState:
         except NotConstant:
             return
         if values.size == 1 and count > 1:
-            values = np.repeat(values, count)
+            values = Value(values.items * count, values.kind)
         if values.size != count:
             return
         shaped = as_kind(values, kind_of(symbol.type)).reshape(value_shape(symbol.type))
