@@ -109,6 +109,39 @@ def test_texture_fetch_matches_numpy(ctx: Any, dim: str, form: Form, stage: str)
     np.testing.assert_allclose(got, expected, atol=tolerance, rtol=0)
 
 
+# ---- a chain that stops early: the texture has the levels given, and no others ------------------
+
+HALF_SIZES = {"1D": (1, 8), "2D": (4, 4), "3D": (4, 4, 4), "CUBE": (6, 4, 4)}
+LEVEL_COLOURS = ((200, 40, 10, 255), (20, 90, 240, 128))
+
+
+def short_chain(dim: str, count: int) -> TextureData:
+    """`count` (1 or 2) levels of a texture whose full chain has more, each level one colour."""
+    shapes = (SIZES[dim], HALF_SIZES[dim])[:count]
+    levels = tuple(
+        np.broadcast_to(np.array(colour, np.uint8), (*shape, 4)).copy()
+        for shape, colour in zip(shapes, LEVEL_COLOURS, strict=False)
+    )
+    return TextureData(levels, f"short {dim}", dim)
+
+
+@pytest.mark.parametrize("count", [1, 2], ids=["one-level", "two-levels"])
+@pytest.mark.parametrize("dim", list(SIZES))
+def test_a_short_chain_reads_its_own_levels(ctx: Any, dim: str, count: int) -> None:
+    # GL calls a texture with fewer levels than a full chain incomplete and samples it black,
+    # unless told its level range; D3D reads the levels there are, clamping the lod to the last.
+    texture = short_chain(dim, count)
+    lod = np.resize([0.0, 0.5, 1.0, 3.0], SIDE * SIDE)
+    coords = texel_centres(dim, np.random.default_rng(3), SIDE * SIDE)
+    inputs = Inputs(float4(coords, lod), float4(coords, lod), float4(coords, lod))
+    body = f"    return tex{dim}lod(S, a);"
+    got = evaluate(ctx, body, "pixel", inputs, declarations(dim, body), {"Tex": texture})
+    colours = np.array(LEVEL_COLOURS[:count], float) / 255.0
+    weight = np.clip(lod, 0.0, count - 1.0)[:, None]  # MipFilter = Linear between the two
+    expected = colours[0] * (1 - weight) + colours[-1] * weight
+    np.testing.assert_allclose(got, expected, atol=BLEND, rtol=0)
+
+
 # ---- quad cases: the lod from screen derivatives, in the pixel shader -------------------------
 
 

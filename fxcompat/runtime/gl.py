@@ -1,9 +1,10 @@
 """The OpenGL entry points moderngl does not wrap, called directly on the context it made current.
 
 moderngl has no stencil state, blend colour, per-target colour masks, point fill mode, sampler
-address modes beyond repeat/clamp, lod bias, depth-stencil buffers, or writes of 3D and cube mip
-levels. Those few calls are looked up once through EGL's `eglGetProcAddress` (the same loader
-moderngl's EGL backend uses) and called through ctypes; everything else stays moderngl's.
+address modes beyond repeat/clamp, lod bias, depth-stencil buffers, or mip levels made without
+generating them. Those few calls are looked up once through EGL's `eglGetProcAddress` (the
+same loader moderngl's EGL backend uses) and called through ctypes; everything else stays
+moderngl's.
 """
 
 from __future__ import annotations
@@ -21,8 +22,9 @@ _UB = ctypes.c_ubyte
 _FUNCTIONS: dict[str, tuple[Any, ...]] = {
     "glActiveTexture": (_U,),
     "glBindTexture": (_U, _U),
-    "glTexSubImage2D": (_U, _I, _I, _I, _I, _I, _U, _U, _P),
-    "glTexSubImage3D": (_U, _I, _I, _I, _I, _I, _I, _I, _U, _U, _P),
+    "glTexImage2D": (_U, _I, _I, _I, _I, _I, _U, _U, _P),
+    "glTexImage3D": (_U, _I, _I, _I, _I, _I, _I, _U, _U, _P),
+    "glTexParameteri": (_U, _U, _I),
     "glSamplerParameteri": (_U, _U, _I),
     "glSamplerParameterf": (_U, _U, _F),
     "glEnable": (_U,),

@@ -16,6 +16,7 @@ from fxcompat.diagnostics import Code, FxError
 from fxcompat.runtime.effect import Effect
 from fxcompat.runtime.gl import delete_name, gen_name, gl
 from fxcompat.runtime.states import restore_default_states
+from fxcompat.runtime.textures import set_level_range
 
 # XNA's template clears to CornflowerBlue; transparent black shows a silhouette (alpha > 0).
 CORNFLOWER_BLUE = (100 / 255, 149 / 255, 237 / 255, 1.0)
@@ -123,7 +124,7 @@ class RenderTarget:
         # One level, and GL told so (base = max level = 0): a sampler with a mip filter, XNA's
         # default, then reads level 0 as D3D does, where GL would call the texture incomplete
         # (missing levels) and sample black.
-        self.color.build_mipmaps(0, 0)
+        set_level_range(ctx, self.color, GL_TEXTURE_2D, 1)
         drawn = (
             ctx.renderbuffer((width, height), 4, samples=samples, dtype=dtype) if samples else None
         )
