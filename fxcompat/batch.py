@@ -72,8 +72,9 @@ TIMEOUT = 300.0  # seconds a file may take by default: generous, for a slow rend
 class Options:
     # What every task of a batch shares: preprocessor defines, include directories and the
     # include root (-D, -I, --include-root; scenes bring their own; no root: the folder given),
-    # the D3D9 half-pixel offset, whether to ignore the cache, and the seconds a file may take
-    # (--timeout; None: no limit).
+    # the D3D9 half-pixel offset, whether to ignore the cache, the seconds a file may take
+    # (--timeout; None: no limit), and the zlib level of every PNG a render writes
+    # (--png-compression; None: each scene's own [output] png_compression).
     defines: Mapping[str, str] = field(default_factory=dict)
     include_dirs: tuple[Path, ...] = ()
     include_root: Path | None = None
@@ -82,6 +83,7 @@ class Options:
     force: bool = False
     warnings: WarningPolicy = field(default_factory=WarningPolicy)  # -W: which fail a file
     timeout: float | None = TIMEOUT
+    png_compression: int | None = None
 
     def key_options(self, command: str) -> dict[str, Any]:
         """The options that change a task's output, as the cache key holds them."""
@@ -91,7 +93,12 @@ class Options:
         }
         if command == "render":  # a scene gives its own defines and include directories
             allowed = {"allow_outside": [str(d) for d in self.allow_outside]}
-            return {**common, **(allowed if self.allow_outside else {})}
+            level = {"png_compression": self.png_compression}
+            return {
+                **common,
+                **(allowed if self.allow_outside else {}),
+                **(level if self.png_compression is not None else {}),
+            }
         return {
             "defines": sorted(self.defines.items()),
             "include_dirs": [str(d) for d in self.include_dirs],
@@ -277,7 +284,9 @@ def _render(task: Task) -> FileResult:
         _remove_outputs(task)
         return _store(task, _failed(task.file, warnings))
     target = output_path(task.out, task.output, make_folders=True)
-    write_bytes_atomically(target, image_bytes(image, "npy" if npy else "png"))
+    level = task.options.png_compression
+    png_compression = scene.png_compression if level is None else level
+    write_bytes_atomically(target, image_bytes(image, "npy" if npy else "png", png_compression))
     _remove_outputs(task, keep=(task.output,))  # an image of the format the scene had before
     return _store(task, _succeeded(task.file, compiled, warnings, (task.output,)))
 

@@ -285,6 +285,7 @@ def _compare_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--html", type=Path, metavar="REPORT.html", help="compare two folders into one page"
     )
+    _add_png_argument(parser, "the heat-map's and the HTML report's images")
     parser.set_defaults(handler=run_compare)
 
 
@@ -409,6 +410,19 @@ def _output_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="N",
         help=f"multisampled antialiasing, N samples per pixel (default 0: none){scene}",
     )
+    _add_png_argument(parser, f"a PNG output's (with a folder, every scene's){scene}")
+
+
+def _add_png_argument(parser: argparse.ArgumentParser, what: str) -> None:
+    from fxcompat.png import DEFAULT_PNG_COMPRESSION
+
+    parser.add_argument(
+        "--png-compression",
+        type=_png_compression,
+        metavar="N",
+        help=f"zlib level of {what}: 0 (none, largest) to 9 (smallest, slowest); default "
+        f"{DEFAULT_PNG_COMPRESSION}, for speed. The pixels are the same at every level",
+    )
 
 
 def _check_arguments(parser: argparse.ArgumentParser) -> None:
@@ -457,6 +471,16 @@ def _seconds(text: str) -> float:
     if not (0 < value < math.inf):
         raise argparse.ArgumentTypeError(f"expected a number of seconds above 0, not {text!r}")
     return value
+
+
+def _png_compression(text: str) -> int:
+    from fxcompat.png import PNG_COMPRESSION_LEVELS
+
+    if not (text.isascii() and text.isdigit() and int(text) in PNG_COMPRESSION_LEVELS):
+        raise argparse.ArgumentTypeError(
+            f"expected a whole number 0-9 (0: no compression, 9: the smallest file), not {text!r}"
+        )
+    return int(text)
 
 
 def _positive(text: str) -> int:
@@ -546,6 +570,7 @@ def _run_folder(command: str, args: argparse.Namespace, reporter: Reporter) -> i
         force=args.force,
         warnings=reporter.policy,
         timeout=args.timeout or TIMEOUT,
+        png_compression=getattr(args, "png_compression", None),
     )
     return run_folder(command, args.effect, args.output, options, args.jobs, reporter.quiet)
 
@@ -715,7 +740,7 @@ def run_render(args: argparse.Namespace) -> int:
     timings.update(drawn.timings)
     reporter.warnings(drawn.warnings(compiled))
     mark = time.perf_counter()
-    write_image(args.output, drawn.image, fmt)
+    write_image(args.output, drawn.image, fmt, scene.png_compression)
     timings["write"] = time.perf_counter() - mark
     timings["total"] = time.perf_counter() - start
     bindings = drawn.bindings
@@ -782,12 +807,15 @@ def _no_content_options(args: argparse.Namespace, what: str) -> None:
             Code.OPTION,
             f"{', '.join(flags)} cannot be used with {what} gives the models, values and "
             "effect options itself (the output options --size, --clear, --keep-alpha, "
-            "--format, --renderer and --msaa may be given to override its [output])",
+            "--format, --renderer, --msaa and --png-compression may be given to override its "
+            "[output])",
         )
 
 
 def _no_output_options(args: argparse.Namespace) -> None:
-    flags = given(args, {**OUTPUT_OPTIONS, "strict": "--strict", "json": "--json"})
+    # --png-compression changes no pixel, only how every scene's PNG is written: it may apply.
+    drawn = {dest: flag for dest, flag in OUTPUT_OPTIONS.items() if dest != "png_compression"}
+    flags = given(args, {**drawn, "strict": "--strict", "json": "--json"})
     if flags:
         raise FxError.at(
             Code.OPTION,

@@ -14,7 +14,6 @@ from __future__ import annotations
 import argparse
 import base64
 import html
-import io
 import math
 import sys
 from dataclasses import dataclass
@@ -26,6 +25,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from fxcompat.diagnostics import Code, FxError
 from fxcompat.files import load_check, write_bytes_atomically
+from fxcompat.png import DEFAULT_PNG_COMPRESSION, png_bytes
 
 F64 = NDArray[np.float64]
 U8 = NDArray[np.uint8]
@@ -374,18 +374,12 @@ def to_rgba8(image: F64) -> U8:
     return np.rint(np.clip(image, 0.0, 1.0) * 255.0).astype(np.uint8)
 
 
-def png_bytes(rgba8: U8) -> bytes:
-    """An (h, w, 4) uint8 image encoded as PNG."""
-    from PIL import Image
-
-    buffer = io.BytesIO()
-    Image.fromarray(rgba8, "RGBA").save(buffer, format="PNG")
-    return buffer.getvalue()
-
-
-def write_png(path: str | PathLike[str], rgba8: U8) -> None:
-    """Write an (h, w, 4) uint8 image as PNG, atomically, making missing folders."""
-    write_file(Path(path), png_bytes(rgba8))
+def write_png(
+    path: str | PathLike[str], rgba8: U8, compression: int = DEFAULT_PNG_COMPRESSION
+) -> None:
+    """Write an (h, w, 4) uint8 image as PNG (zlib level `compression`, 0-9), atomically,
+    making missing folders."""
+    write_file(Path(path), png_bytes(rgba8, compression))
 
 
 def write_file(path: Path, data: bytes) -> None:
@@ -439,12 +433,14 @@ def html_report(
     *,
     allow_share: float = 0.0,
     scale: float = DEFAULT_SCALE,
+    png_compression: int = DEFAULT_PNG_COMPRESSION,
 ) -> Report:
     """Compare every image (PNG, `.npy`, in subfolders too) of `dir_a` with the one of the
     same relative name in `dir_b` and write a static HTML page: per pair A, B, the heat-map
     and the metrics; then the names found on one side only.
 
-    The images are embedded as base64 PNG data URIs, so the page is one self-contained file
+    The images are embedded as base64 PNG data URIs (at zlib level `png_compression`, 0-9),
+    so the page is one self-contained file
     that can be mailed or uploaded and still shows everything (a `.npy` render could not be
     linked anyway: browsers do not show it). The page is written atomically, after every
     pair has been compared.
@@ -464,7 +460,9 @@ def html_report(
         raise FxError.at(Code.OPTION, f"no PNG or .npy images in {str(dir_a)!r} or {str(dir_b)!r}")
     names = sorted(files_a.keys() & files_b.keys())
     sections = [
-        _pair_section(name, files_a[name], files_b[name], tolerance, scale, allow_share)
+        _pair_section(
+            name, files_a[name], files_b[name], tolerance, scale, allow_share, png_compression
+        )
         for name in names
     ]
     report = Report(
@@ -502,7 +500,7 @@ def _is_image_file(path: Path) -> bool:
 
 
 def _pair_section(
-    name: str, a: Path, b: Path, tolerance: float, scale: float, allow_share: float
+    name: str, a: Path, b: Path, tolerance: float, scale: float, allow_share: float, png_level: int
 ) -> tuple[PairResult, str]:
     try:
         first, second = load_image(a), load_image(b)
@@ -513,24 +511,26 @@ def _pair_section(
     heatmap = diff_heatmap(first, second, scale, tolerance=tolerance)
     images = [to_rgba8(first), to_rgba8(second), heatmap]
     result = PairResult(name, comparison)
-    return result, _section_html(result, images, allow_share)
+    uris = [_data_uri(image, png_level) for image in images]
+    return result, _section_html(result, uris, allow_share)
 
 
-def _data_uri(rgba8: U8) -> str:
-    return "data:image/png;base64," + base64.b64encode(png_bytes(rgba8)).decode("ascii")
+def _data_uri(rgba8: U8, png_level: int) -> str:
+    encoded = base64.b64encode(png_bytes(rgba8, png_level)).decode("ascii")
+    return "data:image/png;base64," + encoded
 
 
 def _anchor(name: str) -> str:
     return "pair-" + name.encode("utf-8").hex()  # unique per name, and safe in a URL
 
 
-def _section_html(result: PairResult, images: list[U8], allow_share: float) -> str:
+def _section_html(result: PairResult, uris: list[str], allow_share: float) -> str:
     assert result.comparison is not None
     c = result.comparison
     figures = "".join(
-        f'<figure><img src="{_data_uri(image)}" alt="{label}: {html.escape(result.name)}">'
+        f'<figure><img src="{uri}" alt="{label}: {html.escape(result.name)}">'
         f"<figcaption>{label}</figcaption></figure>"
-        for label, image in zip(("A", "B", "difference"), images, strict=True)
+        for label, uri in zip(("A", "B", "difference"), uris, strict=True)
     )
     rows = "".join(
         f"<tr><th>{label}</th><td>{html.escape(value)}</td></tr>" for label, value in metric_rows(c)
@@ -689,13 +689,20 @@ def _run(args: argparse.Namespace) -> int:
     tolerance = steps / 255.0
     scale = DEFAULT_SCALE if args.scale is None else args.scale / 255.0
     check_scale(scale)
+    level = DEFAULT_PNG_COMPRESSION if args.png_compression is None else args.png_compression
     if args.html is not None:
         if args.diff is not None:
             raise FxError.at(
                 Code.OPTION, "--diff compares two images; with --html it cannot be used"
             )
         report = html_report(
-            args.a, args.b, args.html, tolerance, allow_share=args.allow_share, scale=scale
+            args.a,
+            args.b,
+            args.html,
+            tolerance,
+            allow_share=args.allow_share,
+            scale=scale,
+            png_compression=level,
         )
         _print_report(report, args.html)
         return 0 if report.matches else 1
@@ -707,7 +714,8 @@ def _run(args: argparse.Namespace) -> int:
     first, second = load_image(args.a), load_image(args.b)
     comparison = compare_images(first, second, tolerance, names=(str(args.a), str(args.b)))
     if args.diff is not None:
-        write_png(args.diff, diff_heatmap(first, second, scale, tolerance=tolerance))
+        heatmap = diff_heatmap(first, second, scale, tolerance=tolerance)
+        write_png(args.diff, heatmap, level)
     print(f"A: {args.a}\nB: {args.b}\n{format_comparison(comparison)}")
     if args.diff is not None:
         print(f"  {'heat-map':<15}{args.diff}")

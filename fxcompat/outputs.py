@@ -28,6 +28,7 @@ from fxcompat.files import (
 )
 from fxcompat.glsl import PassGLSL
 from fxcompat.glsl.interface import POINT_CLIP_UNIFORM, POINT_SPRITE_UNIFORM
+from fxcompat.png import DEFAULT_PNG_COMPRESSION, png_bytes
 
 
 def translation_files(compiled: CompiledEffect) -> dict[str, str]:
@@ -79,15 +80,15 @@ def output_format(chosen: str | None, path: Path) -> str:
     return "npy" if path.suffix.lower() == ".npy" else "png"
 
 
-def image_bytes(image: npt.NDArray[Any], fmt: str) -> bytes:
-    """An (h, w, 4) image encoded: uint8 as PNG, or any dtype as a .npy array."""
+def image_bytes(
+    image: npt.NDArray[Any], fmt: str, png_compression: int = DEFAULT_PNG_COMPRESSION
+) -> bytes:
+    """An (h, w, 4) image encoded: uint8 as PNG at zlib level `png_compression` (0-9), or any
+    dtype as a .npy array."""
+    if fmt != "npy":
+        return png_bytes(image, png_compression)
     buffer = io.BytesIO()
-    if fmt == "npy":
-        np.save(buffer, image, allow_pickle=False)
-    else:
-        from PIL import Image
-
-        Image.fromarray(image, "RGBA").save(buffer, format="PNG")
+    np.save(buffer, image, allow_pickle=False)
     return buffer.getvalue()
 
 
@@ -98,19 +99,23 @@ def check_image_output(path: Path) -> None:
     check_output(path, streams=True)
 
 
-def write_image(path: Path, image: npt.NDArray[Any], fmt: str) -> None:
-    """Write an (h, w, 4) image: uint8 as PNG, or any dtype as a .npy array; atomically, or
-    as a stream to a device or a FIFO."""
+def write_image(
+    path: Path, image: npt.NDArray[Any], fmt: str, png_compression: int = DEFAULT_PNG_COMPRESSION
+) -> None:
+    """Write an (h, w, 4) image: uint8 as PNG (zlib level `png_compression`), or any dtype as
+    a .npy array; atomically, or as a stream to a device or a FIFO."""
     with _writing(path):
         _make_parent(path)
-        write_output(path, image_bytes(image, fmt))
+        write_output(path, image_bytes(image, fmt, png_compression))
 
 
-def write_png(path: Path, image: npt.NDArray[np.uint8]) -> None:
-    """Write an (h, w, 4) uint8 image as PNG, atomically."""
+def write_png(
+    path: Path, image: npt.NDArray[np.uint8], png_compression: int = DEFAULT_PNG_COMPRESSION
+) -> None:
+    """Write an (h, w, 4) uint8 image as PNG (zlib level `png_compression`), atomically."""
     with _writing(path):
         _make_parent(path)
-        write_bytes_atomically(path, image_bytes(image, "png"))
+        write_bytes_atomically(path, image_bytes(image, "png", png_compression))
 
 
 def write_translation(folder: Path, files: dict[str, str]) -> list[Path]:

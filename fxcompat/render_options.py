@@ -53,6 +53,7 @@ OUTPUT_OPTIONS = {
     "format": "--format",
     "msaa": "--msaa",
     "renderer": "--renderer",
+    "png_compression": "--png-compression",
 }
 
 
@@ -127,6 +128,8 @@ def with_output_options(scene: Scene, args: argparse.Namespace) -> Scene:
         changes["samples"] = args.msaa
     if args.renderer is not None:
         changes["renderer"] = args.renderer
+    if args.png_compression is not None:
+        changes["png_compression"] = args.png_compression
     return replace(scene, **changes) if changes else scene
 
 

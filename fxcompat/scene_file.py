@@ -39,6 +39,7 @@ from fxcompat.diagnostics import Code, FxError
 from fxcompat.effect import value_shape
 from fxcompat.files import InputFileError, check_input, read_input
 from fxcompat.includes import inside
+from fxcompat.png import DEFAULT_PNG_COMPRESSION, PNG_COMPRESSION_LEVELS
 from fxcompat.preprocess import MAX_FILE_BYTES
 from fxcompat.runtime import CORNFLOWER_BLUE, EffectParameter, xna
 from fxcompat.scene_paths import ScenePaths
@@ -150,6 +151,7 @@ class Scene:
     keep_alpha: bool = False
     samples: int = 0  # multisampled antialiasing: samples per pixel (0: none)
     renderer: str = "gl"  # one of RENDERERS
+    png_compression: int = DEFAULT_PNG_COMPRESSION  # zlib level 0-9 of a PNG output
     camera: Camera | None = field(default_factory=Camera)
     values: tuple[Value, ...] = ()
     textures: tuple[TextureFile, ...] = ()
@@ -190,7 +192,7 @@ _TOP_KEYS = tuple(
     "effect technique defines include_dirs include_root strict output camera model parameters "
     "textures processor".split()
 )
-_OUTPUT_KEYS = ("size", "format", "clear", "keep_alpha", "samples", "renderer")
+_OUTPUT_KEYS = ("size", "format", "clear", "keep_alpha", "samples", "renderer", "png_compression")
 RENDERERS = ("gl", "reference")  # the OpenGL runtime, or fxcompat.reference (numpy, no GL)
 SAMPLE_COUNTS = (0, 1, 2, 4, 8, 16)  # multisampling: 0 or 1 is none
 _CAMERA_KEYS = ("position", "target", "up", "fov_degrees", "near", "far")
@@ -345,6 +347,7 @@ class _SceneReader:
             "keep_alpha": self.flag,
             "samples": self.samples,
             "renderer": lambda v, path: self.choice(v, path, RENDERERS),
+            "png_compression": self.png_compression,
         }
         table = self.table(value, ("output",), _OUTPUT_KEYS)
         return {key: read[key](v, ("output", key)) for key, v in table.items()}
@@ -588,6 +591,16 @@ class _SceneReader:
         if isinstance(value, bool) or value not in SAMPLE_COUNTS:
             counts = ", ".join(map(str, SAMPLE_COUNTS))
             raise self.error(path, f"{_label(path)} must be one of {counts}, not {_show(value)}")
+        return int(value)
+
+    def png_compression(self, value: Any, path: Key) -> int:
+        whole = isinstance(value, int) and not isinstance(value, bool)
+        if not whole or value not in PNG_COMPRESSION_LEVELS:
+            raise self.error(
+                path,
+                f"{_label(path)} must be a whole number 0-9 (0: no compression, 9: the "
+                f"smallest file), not {_show(value)}",
+            )
         return int(value)
 
     def size(self, value: Any, path: Key) -> tuple[int, int]:

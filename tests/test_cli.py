@@ -107,6 +107,19 @@ def test_render_writes_the_png(tmp_path: Path) -> None:
     assert np.abs(centre - corner).sum() > 60  # the sphere covers the centre
 
 
+@pytest.mark.parametrize("level", ["10", "fast"])
+def test_a_bad_png_compression_is_a_usage_error(tmp_path: Path, level: str) -> None:
+    out = tmp_path / "out.png"
+    result = run("render", EFFECT, "--png-compression", level, "-o", out)
+    assert result.returncode == 2  # argparse's usage error, before anything is drawn
+    last = result.stderr.splitlines()[-1]
+    assert last == (
+        "fxcompat render: error: argument --png-compression: expected a whole number 0-9 "
+        f"(0: no compression, 9: the smallest file), not {level!r}"
+    )
+    assert not out.exists()
+
+
 SYNTAX_ERROR_FX = """\
 float4x4 World;
 float4 PS() : COLOR0

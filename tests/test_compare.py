@@ -380,6 +380,23 @@ def test_compare_exits_1_when_they_differ_and_writes_the_diff(
     assert (heat[1:, :, :3] == 0).all()
 
 
+def test_png_compression_sets_the_heat_maps_level(pair: Any, tmp_path: Path) -> None:
+    a, _, b = pair
+    stored, smallest = tmp_path / "d0.png", tmp_path / "d9.png"
+    for level, diff in (("0", stored), ("9", smallest)):
+        command = ["compare", str(a), str(b), "--png-compression", level]
+        assert main([*command, "--diff", str(diff)]) == 1
+    assert stored.stat().st_size > smallest.stat().st_size  # 0 stores the pixels as they are
+    np.testing.assert_array_equal(np.asarray(Image.open(stored)), np.asarray(Image.open(smallest)))
+    with pytest.raises(SystemExit) as info:
+        main(["compare", str(a), str(b), "--diff", str(stored), "--png-compression", "10"])
+    assert info.value.code == 2
+    pages = [tmp_path / f"report{level}.html" for level in (0, 9)]
+    for level, page in zip((0, 9), pages, strict=True):  # the report's images too
+        html_report(tmp_path, tmp_path, page, png_compression=level)
+    assert pages[0].stat().st_size > pages[1].stat().st_size
+
+
 def test_tolerance_is_in_8_bit_steps_and_a_share_may_be_allowed(pair: Any) -> None:
     a, _, b = pair
     assert main(["compare", str(a), str(b), "--tolerance", "3"]) == 0

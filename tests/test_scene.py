@@ -14,6 +14,7 @@ from PIL import Image
 from fxcompat.cli import main
 from fxcompat.content import ModelProcessorOptions
 from fxcompat.diagnostics import FxError
+from fxcompat.png import DEFAULT_PNG_COMPRESSION, png_bytes
 from fxcompat.runtime import CORNFLOWER_BLUE, xna
 from fxcompat.scene import load_content, render_scene, transform_values
 from fxcompat.scene_file import BASIC_EFFECT, compose_world, load_scene, numeric_value
@@ -349,7 +350,8 @@ def test_an_unknown_key_lists_the_keys_allowed_and_shows_the_line(lab: Path) -> 
     first, source, caret = str(raised.value).splitlines()
     assert first.endswith(
         "unknown key 'alpha' in [output] (did you mean 'keep_alpha'?); "
-        "the keys allowed there are size, format, clear, keep_alpha, samples, renderer"
+        "the keys allowed there are size, format, clear, keep_alpha, samples, renderer, "
+        "png_compression"
     )
     assert (source.strip(), caret.strip()) == ("alpha = true", "^~~~~")
 
@@ -459,6 +461,39 @@ def test_paths_are_relative_to_the_scene_file(
     assert scene.effect == nested / "local.fx"
     assert scene.models[0].source == nested / "../../models/sphere.obj"
     assert scene.camera is not None  # a mesh, so the default camera
+
+
+def test_png_compression_of_a_scene_and_of_the_command_line(ctx: Any, lab: Path) -> None:
+    # The level changes the file, never the pixels; the command line's replaces the scene's,
+    # and with a folder of scenes (where the drawing options are refused) it applies to each.
+    scene = write(lab, GOOD_HEAD + QUAD + "[output]\nsize = [32, 32]\npng_compression = 9\n")
+    small, stored, default = lab / "nine.png", lab / "zero.png", lab / "default.png"
+    assert main(["render", str(scene), "-o", str(small)]) == 0
+    assert main(["render", str(scene), "--png-compression", "0", "-o", str(stored)]) == 0
+    assert stored.stat().st_size > 2 * small.stat().st_size
+    pixels = np.asarray(Image.open(small))
+    np.testing.assert_array_equal(np.asarray(Image.open(stored)), pixels)
+    # Without the key, the default level: the bytes Pillow writes at level 1.
+    plain = write(lab, GOOD_HEAD + QUAD + "[output]\nsize = [32, 32]\n", "plain.toml")
+    assert main(["render", str(plain), "-o", str(default)]) == 0
+    assert DEFAULT_PNG_COMPRESSION == 1 and default.read_bytes() == png_bytes(pixels, 1)
+    folder = lab / "scenes"
+    folder.mkdir()
+    shutil.move(scene, folder / "nine.toml")
+    (lab / "uv.fx").rename(folder / "uv.fx")
+    out = lab / "out"
+    assert main(["render", str(folder), "--png-compression", "0", "-o", str(out)]) == 0
+    assert (out / "nine.png").read_bytes() == stored.read_bytes()
+
+
+@pytest.mark.parametrize("value", ["10", "-1", "true", "1.0", '"9"'])
+def test_png_compression_must_be_a_level_0_to_9(lab: Path, value: str) -> None:
+    scene = write(lab, GOOD_HEAD + QUAD + f"[output]\npng_compression = {value}\n")
+    with pytest.raises(FxError) as raised:
+        load_scene(scene)
+    first = str(raised.value).splitlines()[0]
+    assert first.startswith(f"{scene}(5,1): error E0300: [output] png_compression must be a "
+                            "whole number 0-9"), first  # fmt: skip
 
 
 def test_msaa_smooths_the_edges_of_a_scene(lab: Path) -> None:
