@@ -1,4 +1,5 @@
-"""Runtime benchmark: `EffectPass.apply()` + `draw()` against raw moderngl for the same draws.
+"""Runtime benchmark: `EffectPass.apply()` + `draw()` against raw moderngl for the same draws,
+and the render command's own costs: a render against its size and mesh, and PNG encoding.
 
 Both sides draw the lecture's NormalMap.fx on a sphere (the demo's `y_up(uv_sphere())`) with
 its brick textures, on one GL context into one render target, with the World matrix changed
@@ -7,13 +8,20 @@ moderngl program does with the GLSL program the effect compiled: a vertex array 
 holding the same vertex channels in the same layout (the effect's own buffers are private to
 its pass), then per draw every uniform written with the values the effect uploads, both
 textures and samplers bound, `vao.render()`. The fxcompat side sets World, calls `apply()` and
-`draw(mesh)`. Draws run in rounds that alternate which side goes first; each round's batch
-ends with `ctx.finish()` before the clock stops. One draw from each side is read back and
-compared, so both do the same work.
+`draw(mesh)`; `apply()` writes only the uniforms whose parameters were set since the program
+last drew (here World), as a program keeps its uniforms. Draws run in rounds that alternate
+which side goes first; each round's batch ends with `ctx.finish()` before the clock stops. One
+draw from each side is read back and compared, so both draw the same pixels.
 
 A small target leaves the per-draw CPU work (Python, moderngl, the driver's vertex stage);
 a large one adds the rasterization a real frame pays. Prints a markdown table with the ratio
 measured in this run; `--profile` adds a cProfile breakdown of the fxcompat side's draws.
+
+`--scaling` prints `render_scaling`: the CPU time of one in-process render of NormalMap (the
+target made, cleared, drawn, read back) against the target's size and the sphere's triangles.
+`--png` prints `png_levels`: Pillow's PNG encoding of real renders at every zlib level (and
+`optimize`), the time and the file size, which is how `fxcompat render`'s default
+`--png-compression` was chosen.
 
 Run with `make bench`.
 """
@@ -27,7 +35,7 @@ import pstats
 import statistics
 import sys
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -41,6 +49,7 @@ from fxcompat import load_effect  # noqa: E402
 from fxcompat.content import build_vertex_channels, load_texture, uv_sphere, y_up  # noqa: E402
 from fxcompat.runtime import (  # noqa: E402
     RenderTarget,
+    render_effect,
     renderer_name,
     shared_context,
     upload_texture,
@@ -56,7 +65,7 @@ TEXTURES = {"ColorMap": "brick_color.png", "NormalMap": "brick_normal.png"}
 CASES = (((64, 64), (64, 32)), ((512, 512), (64, 32)), ((64, 64), (16, 8)))
 ROUNDS = 40
 DRAWS_PER_ROUND = 50  # per side: 2,000 draws of each side per target
-GOAL = 1.2  # the project's goal for fxcompat / raw
+GOAL = 1.1  # the project's goal for fxcompat / raw
 GL_LINEAR, GL_LINEAR_MIPMAP_LINEAR = 0x2601, 0x2703
 
 
@@ -238,10 +247,127 @@ def profile_table(stats: pstats.Stats, draws: int, limit: int) -> str:
     return "\n".join(lines) + "\n"
 
 
+# ---- the render command's own costs -------------------------------------------------------
+
+SCALING_SIZES = (256, 512, 1024, 2048)
+# (segments, rings) of the spheres: 224, 3,968, 64,512 and 261,120 triangles.
+SCALING_SPHERES = ((16, 8), (64, 32), (256, 128), (512, 256))
+
+
+def lit_normal_map(ctx: Any) -> Any:
+    """NormalMap.fx with its brick textures, the demo's camera and a square projection."""
+    effect = load_effect(EFFECT, ctx=ctx)
+    for name, file in TEXTURES.items():
+        effect.parameters[name].set_value(load_texture(ROOT / "textures" / file))
+    eye = (0.0, 0.0, 3.0)
+    effect.parameters["View"].set_value(xna.create_look_at(eye, (0, 0, 0), (0, 1, 0)))
+    projection = xna.create_perspective_field_of_view(np.pi / 4, 1.0, 0.1, 100.0)
+    effect.parameters["Projection"].set_value(projection)
+    effect.parameters["EyePosition"].set_value(eye)
+    effect.parameters["World"].set_value(xna.create_rotation_y(0.5))
+    return effect
+
+
+def render_scaling(
+    sizes: Sequence[int] = SCALING_SIZES,
+    meshes: Sequence[tuple[int, int]] = SCALING_SPHERES,
+    repeats: int = 5,
+    clock: Callable[[], float] = time.process_time,
+) -> list[tuple[int, int, float]]:
+    """(size, triangles, seconds) for every target size (square, `size` pixels a side) and
+    sphere of `meshes` ((segments, rings) of `uv_sphere`): the median of `repeats` in-process
+    renders of NormalMap with `render_effect`, which makes the target, clears it, draws,
+    reads the pixels back and releases it. Each mesh is drawn once untimed first, so its
+    vertex channels (the tangent frames) and buffers are built before the clock runs.
+
+    `clock` is this process's CPU time by default (llvmpipe's threads are the process's, and
+    CPU time is less disturbed than wall time by other work on the machine); give
+    `time.perf_counter` for wall time, which is what a GPU's work shows in.
+    """
+    ctx = shared_context()
+    effect = lit_normal_map(ctx)
+    results = []
+    for segments, rings in meshes:
+        mesh = y_up(uv_sphere(segments, rings))
+        render_effect(effect, mesh, (64, 64))
+        for size in sizes:
+            times = []
+            for _ in range(repeats):
+                start = clock()
+                render_effect(effect, mesh, (size, size))
+                times.append(clock() - start)
+            results.append((size, mesh.face_count, statistics.median(times)))
+    return results
+
+
+PNG_SIZES = (512, 1024, 2048)
+PNG_OPTIONS: tuple[tuple[str, dict[str, Any]], ...] = (
+    *((f"level {level}", {"compress_level": level}) for level in range(10)),
+    ("optimize", {"optimize": True}),
+)
+
+
+def png_levels(
+    sizes: Sequence[int] = PNG_SIZES, repeats: int = 3
+) -> list[tuple[int, str, float, int]]:
+    """(size, option, seconds, bytes): Pillow's PNG encoding of a NormalMap render of each size
+    at every zlib level and with `optimize`, the median CPU seconds of `repeats` encodings and
+    the file's size; every file is decoded and checked to hold the render's pixels."""
+    from PIL import Image
+
+    effect = lit_normal_map(shared_context())
+    sphere = y_up(uv_sphere())
+    rows = []
+    for size in sizes:
+        image = render_effect(effect, sphere, (size, size))
+        for label, options in PNG_OPTIONS:
+            times, data = [], b""
+            for _ in range(repeats):
+                buffer = io.BytesIO()
+                start = time.process_time()
+                Image.fromarray(image, "RGBA").save(buffer, format="PNG", **options)
+                times.append(time.process_time() - start)
+                data = buffer.getvalue()
+            assert np.array_equal(np.asarray(Image.open(io.BytesIO(data))), image), label
+            rows.append((size, label, statistics.median(times), len(data)))
+    return rows
+
+
+def scaling_table(rows: list[tuple[int, int, float]]) -> str:
+    lines = [
+        "| target | sphere triangles | CPU time per render |",
+        "|---|---:|---:|",
+        *(f"| {s}x{s} | {t:,} | {sec * 1e3:.1f} ms |" for s, t, sec in rows),
+    ]
+    return "\n".join(lines) + "\n"
+
+
+def png_table(rows: list[tuple[int, str, float, int]]) -> str:
+    raw = {size: size * size * 4 for size, *_ in rows}
+    lines = [
+        "| render | option | CPU time | file | of the pixels' bytes |",
+        "|---|---|---:|---:|---:|",
+        *(
+            f"| {s}x{s} | {label} | {sec * 1e3:.1f} ms | {n / 1024:,.0f} KiB | "
+            f"{n / raw[s] * 100:.1f} % |"
+            for s, label, sec, n in rows
+        ),
+    ]
+    return "\n".join(lines) + "\n"
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--profile", action="store_true", help="add cProfile breakdowns")
+    parser.add_argument("--scaling", action="store_true", help="only: a render's time by size")
+    parser.add_argument("--png", action="store_true", help="only: PNG encoding by zlib level")
     args = parser.parse_args()
+    if args.scaling or args.png:
+        if args.scaling:
+            print(scaling_table(render_scaling()))
+        if args.png:
+            print(png_table(png_levels()))
+        return
     ctx = shared_context()
     results = [(size, sphere, measure(ctx, size, sphere)) for size, sphere in CASES]
     lines = [

@@ -220,6 +220,45 @@ def test_set_value_copies_the_array(ctx: Any, tmp_path: Path) -> None:
     assert effect.parameters["WorldViewProjection"].value[0, 0] == 1.0
 
 
+SHARED_VALUES_FX = """\
+float4 Tint;
+float Scale = 1;
+float4 VS(float4 p : POSITION0) : POSITION0 { return p; }
+float4 FullPS() : COLOR0 { return Tint * Scale; }
+float4 HalfPS() : COLOR0 { return Tint * 0.5; }
+technique Full
+{ pass P0 { VertexShader = compile vs_2_0 VS(); PixelShader = compile ps_2_0 FullPS(); } }
+technique Half
+{ pass P0 { VertexShader = compile vs_2_0 VS(); PixelShader = compile ps_2_0 HalfPS(); } }
+"""
+
+
+def test_each_draw_sees_every_value_set_before_it(ctx: Any, tmp_path: Path) -> None:
+    # A GL program keeps its uniforms, so apply() writes only what was set since that program
+    # last drew: each program must still see every value set since, whichever drew between.
+    path = tmp_path / "shared.fx"
+    path.write_text(SHARED_VALUES_FX)
+    effect = fxcompat.load_effect(path, ctx=ctx)
+    tint, scale = effect.parameters["Tint"], effect.parameters["Scale"]
+
+    def draw(technique: str) -> tuple[int, ...]:
+        effect.current_technique = effect.techniques[technique]
+        return tuple(int(v) for v in render_effect(effect, screen_quad(), (2, 2))[0, 0, :3])
+
+    tint.set_value((0.8, 0.0, 0.0, 1.0))
+    assert (draw("Full"), draw("Half")) == ((204, 0, 0), (102, 0, 0))
+    tint.set_value((0.0, 0.8, 0.0, 1.0))  # Half drew the red last: it must see the green
+    assert (draw("Half"), draw("Full")) == ((0, 102, 0), (0, 204, 0))
+    scale.set_value(0.25)  # only Scale is new: Tint stays as set
+    assert (draw("Full"), draw("Full"), draw("Half")) == ((0, 51, 0), (0, 51, 0), (0, 102, 0))
+    # A uniform written into the program by other code stands until its parameter is set.
+    full = effect.techniques["Full"].passes[0]
+    full.program["Tint"].write(np.array([0.0, 0.0, 0.8, 1.0], "f4").tobytes())
+    assert draw("Full") == (0, 0, 51)
+    tint.set_value((0.8, 0.8, 0.0, 1.0))
+    assert draw("Full") == (51, 51, 0)
+
+
 TWO_TECHNIQUES_FX = """\
 texture Flat;
 texture Sky;

@@ -34,7 +34,14 @@ from fxcompat.runtime import states as st
 from fxcompat.runtime.context import shared_context
 from fxcompat.runtime.points import draws_sprites, point_draw, triangle_draw
 from fxcompat.runtime.textures import GpuTexture, check_dimension, make_sampler, upload_texture
-from fxcompat.runtime.values import checked_value, value_at, value_bytes, zero_value
+from fxcompat.runtime.values import (
+    checked_array,
+    checked_value,
+    plain_shape,
+    value_at,
+    value_bytes,
+    zero_value,
+)
 from fxcompat.source import Span
 from fxcompat.suggest import did_you_mean
 from fxcompat.types import Array, Sampler, Texture
@@ -52,7 +59,9 @@ class EffectParameter:
         self.sampler_texture = sampler_texture
         self._value: Any = None
         self.version = 0  # bumped on every set, so cached GL textures know when to re-upload
+        self._shape = plain_shape(declaration.type)  # numbers: set_value's one check
         self._bytes: tuple[int, dict[tuple[Any, ...], bytes]] | None = None  # version, by leaf
+        self._plain: tuple[int, bytes] | None = None  # version, the whole value's bytes
 
     name = property(lambda self: self.declaration.name)
     semantic = property(lambda self: self.declaration.semantic)
@@ -74,6 +83,11 @@ class EffectParameter:
         """Set a number/array of the parameter's shape, or a TextureData for a texture, or
         for a sampler that names no texture (`sampler S : register(s0);`), the texture it
         reads, as XNA's SpriteBatch binds one to the sampler's register."""
+        if self._shape is not None:  # a number, vector, matrix or array of them
+            declaration = self.declaration
+            self._value = checked_array(declaration.name, declaration.type, value, self._shape)
+            self.version += 1
+            return
         t = self.type
         if isinstance(t, Sampler) and (self.sampler_texture is not None or t.dim == "STATE"):
             what = f"texture {self.sampler_texture!r}" if self.sampler_texture else "textures"
@@ -95,16 +109,16 @@ class EffectParameter:
     def uniform_bytes(self, leaf: UniformLeaf | None = None) -> bytes:
         """The value (or, for a struct, one leaf of it) as its GLSL uniform reads it, packed
         once per value set."""
+        if leaf is None:  # the common case, without the dictionary of a struct's leaves
+            if self._plain is None or self._plain[0] != self.version:
+                self._plain = (self.version, value_bytes(self.value, self.type))
+            return self._plain[1]
         if self._bytes is None or self._bytes[0] != self.version:
             self._bytes = (self.version, {})
         packed = self._bytes[1]
-        key = leaf.path if leaf is not None else ()
-        if key not in packed:
-            if leaf is None:
-                packed[key] = value_bytes(self.value, self.type)
-            else:
-                packed[key] = value_bytes(value_at(self.value, leaf.path), leaf.type)
-        return packed[key]
+        if leaf.path not in packed:
+            packed[leaf.path] = value_bytes(value_at(self.value, leaf.path), leaf.type)
+        return packed[leaf.path]
 
     def __repr__(self) -> str:
         return f"EffectParameter({self.name!r}, {self.type})"
@@ -129,6 +143,10 @@ class EffectParameterCollection:
     def __contains__(self, name: object) -> bool:
         return name in self._by_name
 
+    def get(self, name: str) -> EffectParameter | None:
+        """The parameter `name`, or None when the effect has none of that name."""
+        return self._by_name.get(name)
+
     def __iter__(self) -> Iterator[EffectParameter]:
         return iter(self._by_name.values())
 
@@ -151,12 +169,18 @@ class PassProgram:
         self._program: Any = None
         # (GL uniform, parameter, struct leaf or None, bytes the driver keeps of it)
         self._uniforms: list[tuple[Any, EffectParameter, UniformLeaf | None, int | None]] = []
+        # The parameter version each of `_uniforms` last wrote into this program (-1: none):
+        # a GL program keeps its uniforms, so a value not set again is not written again.
+        self._written: list[int] = []
         self._half_pixel: Any = None
         self.point_uniforms: dict[str, Any] = {}  # "clip", "sprite": those the driver kept
         # id(mesh) -> (mesh, vertex array); the mesh is held so its id cannot be reused by
         # another mesh while the entry exists.
         self._vaos: dict[int, tuple[MeshData, Any]] = {}
         self._samplers: list[Any] = []
+        # (texture parameter, dimension, unit, sampler) of each sampler the program reads,
+        # resolved on the first feed.
+        self._units: list[tuple[str, str, int, Any]] | None = None
 
     @property
     def program(self) -> Any:
@@ -187,6 +211,7 @@ class PassProgram:
                     uniform = program[name]
                     limit = _active_bytes(uniform, leaf.type if leaf else u.type)
                     self._uniforms.append((uniform, parameter, leaf, limit))
+        self._written = [-1] * len(self._uniforms)
         for binding in self.glsl.interface.samplers:
             if binding.glsl_name in members:
                 program[binding.glsl_name].value = binding.unit  # units never change
@@ -200,16 +225,26 @@ class PassProgram:
         return program
 
     def feed(self) -> None:
-        """Upload the parameters and bind the textures and samplers this program reads."""
+        """Upload the parameters set since this program last drew and bind the textures and
+        samplers it reads. Only fxcompat writes the program's uniforms: a value written to it
+        directly (`EffectPass.program`) stands until its parameter is set again."""
         if self._program is None:
             self._program = self._compile()  # also resolves what is fed below
-        for uniform, parameter, leaf, limit in self._uniforms:
-            uniform.write(parameter.uniform_bytes(leaf)[:limit])
-        for binding in self.glsl.interface.samplers:
+        written = self._written
+        for index, (uniform, parameter, leaf, limit) in enumerate(self._uniforms):
+            if written[index] != parameter.version:
+                uniform.write(parameter.uniform_bytes(leaf)[:limit])
+                written[index] = parameter.version
+        if self._units is None:
             # A sampler naming no texture reads the one set on the sampler itself.
-            texture = self.effect.gl_texture(binding.texture or binding.sampler, binding.dimension)
-            texture.use(location=binding.unit)
-            self._sampler(binding).use(location=binding.unit)
+            self._units = [
+                (b.texture or b.sampler, b.dimension, b.unit, self._sampler(b))
+                for b in self.glsl.interface.samplers
+            ]
+        gl_texture = self.effect.gl_texture
+        for name, dimension, unit, sampler in self._units:
+            gl_texture(name, dimension).use(location=unit)
+            sampler.use(location=unit)
         if self._half_pixel is not None:
             _, _, width, height = self.effect.ctx.viewport
             self._half_pixel.value = (1.0 / width, 1.0 / height)
@@ -457,7 +492,7 @@ class Effect:
     def gl_texture(self, name: str | None, dimension: str = "2D") -> Any:
         """The GL texture of texture parameter `name` for a sampler of `dimension` ("1D",
         "2D", "3D", "CUBE"); unset textures sample opaque black."""
-        parameter = self.parameters[name] if name and name in self.parameters else None
+        parameter = self.parameters.get(name) if name else None
         data = parameter.value if parameter else None
         # set_value admitted only TextureData or a GpuTexture (the Protocol check is slow)
         if data is not None and not isinstance(data, TextureData):

@@ -469,15 +469,15 @@ def apply_pass_states(
 ) -> None:
     """Set `states` on a moderngl context; `scissor` is the rectangle (x, y from the top, w,
     h) a ScissorTestEnable pass clips to (None: the whole viewport, XNA's default)."""
-    import moderngl
-
-    from fxcompat.runtime.gl import gl
-
     # Drawing many times with one pass sets its state once, until something else is applied
     # or the defaults are restored (as XNA's device skips redundant state changes).
     last = _APPLIED.get(id(ctx))
     if last is not None and last[0] is states and last[1] == scissor:
         return
+    import moderngl
+
+    from fxcompat.runtime.gl import gl
+
     _APPLIED[id(ctx)] = (states, scissor)
     runtime_gl = gl()
     flags = 0

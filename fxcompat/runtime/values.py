@@ -10,6 +10,7 @@ uniform reads it.
 
 from __future__ import annotations
 
+import struct
 from collections.abc import Mapping, Sequence
 from typing import Any
 
@@ -17,7 +18,7 @@ import numpy as np
 
 from fxcompat.diagnostics import Code, FxError
 from fxcompat.effect import value_shape
-from fxcompat.types import Array, Kind, Struct, Type, kind_of
+from fxcompat.types import Array, Kind, Sampler, Struct, Texture, Type, kind_of
 
 Path = tuple[str | int, ...]  # a leaf's place in a value: ("Lights", 2, "Color") less the name
 
@@ -56,7 +57,7 @@ def checked_value(name: str, t: Type, value: Any, current: Any) -> Any:
             checked_value(f"{name}[{i}]", t.element, item, current[i])
             for i, item in enumerate(value)
         )
-    return _checked_array(name, t, value)
+    return checked_array(name, t, value)
 
 
 def _checked_struct(name: str, t: Struct, value: Any, current: Any) -> dict[str, Any]:
@@ -74,8 +75,20 @@ def _checked_struct(name: str, t: Struct, value: Any, current: Any) -> dict[str,
     return merged
 
 
-def _checked_array(name: str, t: Type, value: Any) -> np.ndarray:
-    shape = value_shape(t)
+def plain_shape(t: Type) -> tuple[int, ...] | None:
+    """The shape of a value of `t` when `checked_array` checks it (a number, vector, matrix or
+    array of them); None for a struct, an array of structs, a texture or a sampler."""
+    if isinstance(t, Struct | Texture | Sampler) or holds_struct(t):
+        return None
+    return value_shape(t)
+
+
+def checked_array(
+    name: str, t: Type, value: Any, shape: tuple[int, ...] | None = None
+) -> np.ndarray:
+    """`value` as a float64 array of `t`'s shape (`shape`, when known), or an FxError."""
+    if shape is None:
+        shape = value_shape(t)
     try:
         # A copy, as XNA's SetValue copies: editing the caller's array later changes nothing.
         array = np.array(value, dtype=np.float64)
@@ -106,5 +119,23 @@ def value_bytes(value: Any, t: Type) -> bytes:
         return np.ascontiguousarray(array, dtype="i4").tobytes()
     if kind is Kind.UINT:
         return np.ascontiguousarray(array, dtype="u4").tobytes()
-    with np.errstate(over="ignore"):  # 1e39 is inf in float32, as the GPU reads it
+    return float32_bytes(array)
+
+
+# Up to this many floats are packed by `struct` (a matrix set before every draw is the common
+# case, where numpy's call overhead and its floating-point error state cost more than the
+# packing); larger arrays by numpy. Both round to nearest, as C's conversion does.
+_STRUCT_FLOATS = 64
+_FLOAT32_PACKERS = [struct.Struct(f"={n}f") for n in range(_STRUCT_FLOATS + 1)]
+
+
+def float32_bytes(array: np.ndarray) -> bytes:
+    """`array` as native float32 bytes in C order; a value beyond float32's range is inf
+    (1e39 is inf in float32, as the GPU reads it), without numpy's overflow warning."""
+    if array.size <= _STRUCT_FLOATS:
+        try:
+            return _FLOAT32_PACKERS[array.size].pack(*array.ravel().tolist())
+        except OverflowError:  # a finite value beyond float32: numpy makes it inf
+            pass
+    with np.errstate(over="ignore"):
         return np.ascontiguousarray(array, dtype="f4").tobytes()
