@@ -278,7 +278,7 @@ def _render(task: Task) -> FileResult:
         _remove_outputs(task)
         return _store(task, _failed(task.file, exc.diagnostics))
     image = drawn.image
-    reported = [*drawn.effect.warnings, *drawn.content.warnings, *drawn.diagnosis]
+    reported = [*compiled.warnings, *drawn.warnings(compiled)]  # each once, as render prints
     warnings = task.options.warnings.apply(_unique(reported))
     if _has_errors(warnings):  # -W error
         _remove_outputs(task)

@@ -400,10 +400,10 @@ class Rendered:
     timings: Mapping[str, float]
 
     def warnings(self, compiled: CompiledEffect) -> list[Diagnostic]:
-        """What loading and drawing reported beyond `compiled`'s own warnings, in order:
-        the content's, the runtime's, then the diagnosis."""
-        drawn = [w for w in self.effect.warnings if w not in compiled.warnings]
-        return [*self.content.warnings, *drawn, *self.diagnosis]
+        """What loading and drawing reported beyond the warnings of `compiled`, the effect
+        drawn (the caller reports those itself, once), in order: the content's, the
+        runtime's, then the diagnosis."""
+        return [*self.content.warnings, *self.effect.runtime_warnings, *self.diagnosis]
 
 
 def draw_compiled(

@@ -120,6 +120,82 @@ def test_a_bad_png_compression_is_a_usage_error(tmp_path: Path, level: str) -> N
     assert not out.exists()
 
 
+WARNED_FX = """\
+float4 VS(float4 p : POSITION0) : POSITION0 { return p; }
+float4 PS() : COLOR0 { float3 c = float4(1, 0.5, 0, 1); return float4(c, 1); }
+technique T
+{
+    pass P0
+    {
+        FogEnable = true;
+        VertexShader = compile vs_2_0 VS();
+        PixelShader = compile ps_2_0 PS();
+    }
+}
+"""
+# What each command reports of WARNED_FX: the compiler's truncation, the runtime's render
+# state it does not apply (made when the effect is bound), and a render's diagnosis.
+TRUNCATION = "warn.fx(2,35): warning X3206: implicit truncation of vector type"
+FOG = "warn.fx(7,9): warning E0001: render state 'FogEnable' is not applied yet"
+CONSTANT = "warn.fx(9,23): warning E0004: the colour output is constant"
+
+
+def warning_lines(text: str) -> list[str]:
+    return [line for line in text.splitlines() if ": warning " in line]
+
+
+def test_each_warning_is_printed_once(tmp_path: Path) -> None:
+    (tmp_path / "warn.fx").write_text(WARNED_FX)
+    (tmp_path / "warn.toml").write_text('effect = "warn.fx"\n[[model]]\npath = "quad"\n')
+    expected = {
+        ("render", "warn.fx", "--model", "quad", "--size", "8x8", "-o", "a.png"): [
+            TRUNCATION,
+            FOG,
+            CONSTANT,
+        ],
+        ("render", "warn.toml", "--size", "8x8", "-o", "b.png"): [TRUNCATION, FOG, CONSTANT],
+        ("check", "warn.fx"): [TRUNCATION, FOG],
+        ("translate", "warn.fx", "-o", "glsl"): [TRUNCATION],
+    }
+    for command, starts in expected.items():
+        result = run(*command, cwd=tmp_path)
+        assert result.returncode == 0, result.stderr
+        lines = warning_lines(result.stderr + result.stdout)
+        assert len(lines) == len(starts), (command, lines)
+        assert all(line.startswith(start) for line, start in zip(lines, starts, strict=True))
+    # A folder of scenes lists each in the summary, once.
+    (tmp_path / "scenes").mkdir()
+    for name in ("warn.fx", "warn.toml"):
+        (tmp_path / "scenes" / name).write_text((tmp_path / name).read_text())
+    result = run("render", "scenes", "-o", "out", "--jobs", "1", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    (row,) = json.loads((tmp_path / "out" / "summary.json").read_text())["files"]
+    codes = [d["code"] for d in row["diagnostics"]]
+    assert codes == ["X3206", "E0001", "E0004"], row["diagnostics"]
+
+
+def test_the_normal_map_command_prints_each_warning_once(tmp_path: Path) -> None:
+    # The lecture's effect truncates vectors and matrices in ten places (X3206).
+    result = run(
+        "render",
+        EFFECT,
+        "--model",
+        ROOT / "models" / "sphere.obj",
+        "--texture",
+        f"ColorMap={TEXTURES / 'brick_color.png'}",
+        "--texture",
+        f"NormalMap={TEXTURES / 'brick_normal.png'}",
+        "--size",
+        "32x32",
+        "-o",
+        tmp_path / "x.png",
+    )
+    assert result.returncode == 0, result.stderr
+    lines = warning_lines(result.stderr)
+    assert len(lines) == len(set(lines)) == 10, lines
+    assert all("warning X3206: implicit truncation" in line for line in lines)
+
+
 SYNTAX_ERROR_FX = """\
 float4x4 World;
 float4 PS() : COLOR0

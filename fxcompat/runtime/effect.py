@@ -483,7 +483,15 @@ class Effect:
 
     @property
     def warnings(self) -> list[Any]:
-        found = list(self.compiled.warnings)
+        """The compiler's warnings, then the runtime's (`runtime_warnings`)."""
+        return [*self.compiled.warnings, *self.runtime_warnings]
+
+    @property
+    def runtime_warnings(self) -> list[Any]:
+        """What the runtime reported itself (render states it does not apply, points it
+        cannot draw as D3D9 would), each once: a command that printed the compiler's
+        warnings already prints these beside them, not `warnings`, which repeats those."""
+        found: list[Any] = []
         for technique in self.techniques:
             for p in technique.passes:
                 found += p.warnings.items
