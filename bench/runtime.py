@@ -250,7 +250,7 @@ def profile_table(stats: pstats.Stats, draws: int, limit: int) -> str:
 # ---- the render command's own costs -------------------------------------------------------
 
 SCALING_SIZES = (256, 512, 1024, 2048)
-# (segments, rings) of the spheres: 224, 3,968, 64,512 and 261,120 triangles.
+# (segments, rings) of the spheres: 224, 3,968, 65,024 and 261,120 triangles.
 SCALING_SPHERES = ((16, 8), (64, 32), (256, 128), (512, 256))
 
 

@@ -3,9 +3,9 @@ through it a batch), a heat-map and the images of an HTML report (`fxcompat.comp
 
 The compression level is zlib's, 0 (stored, no compression) to 9 (smallest, slowest). The
 default is chosen for speed: encoding dominated a large render (at 2048x2048 Pillow's default
-level 6 took longer than drawing), while level 1 encodes about three times faster for files
-about 1.4 times larger, and level 0 gains little more time for files ten times larger
-(`docs/benchmarks.md` has the measurements). `--png-compression N` and a scene's
+level 6 took longer than drawing), while level 1 encodes 2.7 to 3 times faster for files 1.3
+to 1.45 times larger, and level 0 saves only another third of the time for files 7 to 13 times
+larger (`docs/benchmarks.md` has the measurements). `--png-compression N` and a scene's
 `[output] png_compression` choose another level; the pixels are the same at every level.
 """
 
