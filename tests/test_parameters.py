@@ -5,6 +5,7 @@ and reads the RGBA32F result back; defaults from initializers hold until set."""
 
 from __future__ import annotations
 
+import warnings
 from typing import Any
 
 import numpy as np
@@ -17,6 +18,7 @@ from fxcompat.reference import render_reference
 from fxcompat.runtime.effect import Effect
 from fxcompat.runtime.render import RenderTarget
 from fxcompat.runtime.states import restore_default_states
+from fxcompat.runtime.values import float32_bytes
 from fxcompat.source import SourceFile
 from tests.conformance import effect_text, evaluate, random_inputs
 
@@ -87,6 +89,33 @@ def test_ints_and_bools(ctx: Any) -> None:
     np.testing.assert_allclose(
         read(ctx, "float4(Mode, Flags[0], Flags[1], Mode / 2)", values), [7, 0, 1, 3]
     )
+
+
+def test_floats_reach_the_shader_as_float32_does(ctx: Any) -> None:
+    # A uniform is float32, as on the GPU: beyond its range a value is infinite, at its edge
+    # it rounds to the largest float32, and no Python warning says anything about it.
+    largest = float(np.finfo(np.float32).max)
+    values = {"Scale": 1e39, "Tints": [[largest, -1e39, 1e-46, 0.1]] * 3}
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        got = read(ctx, "float4(Scale, -Scale, 0, 0)", values)
+        tint = read(ctx, "Tints[1]", values)
+    assert got[0] == np.inf and got[1] == -np.inf
+    assert tint.tolist() == [largest, -np.inf, 0.0, float(np.float32(0.1))]
+
+
+@pytest.mark.parametrize("count", [1, 16, 64, 65, 300])
+def test_float_uniform_bytes_are_numpys_float32(count: int) -> None:
+    # Small values are packed by struct, large ones by numpy: the bytes are numpy's either way.
+    rng = np.random.default_rng(count)
+    values = rng.normal(size=count) * 10.0 ** rng.uniform(-50, 40, count)
+    specials = [np.nan, np.inf, -1e39, 3.4028236e38, -0.0, 5e-324]  # 3.4028236e38 is inf
+    spread = values[::7][: len(specials)]
+    spread[:] = specials[: len(spread)]
+    backwards = values[::-1]  # not contiguous
+    with np.errstate(over="ignore"):
+        expected = values.astype(np.float32).tobytes(), backwards.astype(np.float32).tobytes()
+    assert (float32_bytes(values), float32_bytes(backwards)) == expected
 
 
 @pytest.mark.parametrize(

@@ -10,6 +10,7 @@ uniform reads it.
 
 from __future__ import annotations
 
+import functools
 import struct
 from collections.abc import Mapping, Sequence
 from typing import Any
@@ -126,7 +127,11 @@ def value_bytes(value: Any, t: Type) -> bytes:
 # case, where numpy's call overhead and its floating-point error state cost more than the
 # packing); larger arrays by numpy. Both round to nearest, as C's conversion does.
 _STRUCT_FLOATS = 64
-_FLOAT32_PACKERS = [struct.Struct(f"={n}f") for n in range(_STRUCT_FLOATS + 1)]
+
+
+@functools.cache
+def _float32_packer(count: int) -> struct.Struct:
+    return struct.Struct(f"={count}f")
 
 
 def float32_bytes(array: np.ndarray) -> bytes:
@@ -134,7 +139,7 @@ def float32_bytes(array: np.ndarray) -> bytes:
     (1e39 is inf in float32, as the GPU reads it), without numpy's overflow warning."""
     if array.size <= _STRUCT_FLOATS:
         try:
-            return _FLOAT32_PACKERS[array.size].pack(*array.ravel().tolist())
+            return _float32_packer(array.size).pack(*array.ravel().tolist())
         except OverflowError:  # a finite value beyond float32: numpy makes it inf
             pass
     with np.errstate(over="ignore"):
