@@ -24,7 +24,7 @@ sys.path.insert(0, str(ROOT))
 
 from fxcompat.diagnostics import DiagnosticSink  # noqa: E402
 from fxcompat.effect import build  # noqa: E402
-from fxcompat.parse import parse  # noqa: E402
+from fxcompat.parse import parse, warm  # noqa: E402
 from fxcompat.preprocess import preprocess  # noqa: E402
 from fxcompat.typecheck import check  # noqa: E402
 from tests.corpus_layout import area_of, valid_cases  # noqa: E402
@@ -92,6 +92,7 @@ def peer_ms(path: Path, entry: str, stage: str) -> float | None:
 
 
 def main() -> None:
+    warm()  # the parser as a process that parses many files has it (lark_cython's lexer)
     normal_map = ROOT / "effects" / "NormalMap.fx"
     largest = largest_corpus_file()
     rows = []

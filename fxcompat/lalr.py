@@ -1,23 +1,47 @@
 """How lark runs the effect grammar: the parser objects, and nodes built while it reduces.
 
-Owns opening `grammar/fx.lark` (LALR with the contextual lexer, compiled by lark_cython where it
-is installed), the pure-Python parser that syntax-error recovery runs, and `BuildingLark`, a lark
-parser whose every reduction calls a builder's method at once (no lark Tree in between), with
-the rule's extent as `meta`. What each rule builds is the builder's business (`astbuild.ToAst`);
-this module knows only the `Builder` protocol, so it sits below the builder in the pipeline.
+Owns opening `grammar/fx.lark` (LALR with lark's contextual lexer, compiled by lark_cython where
+it is installed): the parser is put together from `tables.tables()` (what lark works out for
+the grammar, stored once) and `lexer.PlannedLexer` (lark's contextual lexer, each state ready
+when first used), as lark would put it together from its own cache, without its cost. Also the
+pure-Python parser that syntax-error recovery runs, and `BuildingLark`, a lark parser whose every
+reduction calls a builder's method at once (no lark Tree in between), with the rule's extent as
+`meta`. What each rule builds is the builder's business (`astbuild.ToAst`); this module knows
+only the `Builder` protocol, so it sits below the builder in the pipeline.
 """
 
 from __future__ import annotations
 
+import contextlib
 import functools
+import re
 import threading
 from collections.abc import Callable
+from copy import copy
 from typing import Any, Protocol, TypeGuard, runtime_checkable
 
 from lark import Lark, Token, Tree
-from lark.grammar import Rule, Terminal
+from lark.common import LexerConf, ParserConf
+from lark.grammar import Rule
+from lark.lark import LarkOptions
+from lark.parser_frontends import (
+    ParsingFrontend,
+    _get_lexer_callbacks,
+    create_contextual_lexer,
+)
+from lark.parsers import lalr_parser
 
+from fxcompat.lexer import PlannedLexer, PlannedRegexes, compiled_lexer_class
 from fxcompat.source import LineMap
+from fxcompat.tables import (
+    KeptChildren,
+    Tables,
+    kept_by_rule,
+    kept_children,
+    parse_table,
+    rules,
+    tables,
+)
 
 try:
     import lark_cython as _LARK_CYTHON
@@ -33,20 +57,84 @@ def is_token(item: Any) -> TypeGuard[Token]:
 
 
 def open_grammar(cls: type[Lark], compiled: bool, **options: Any) -> Lark:
-    """The effect grammar opened as `cls` (Lark or BuildingLark) with `options`."""
+    """The effect grammar opened as `cls` (Lark or BuildingLark) with `options`.
+
+    Put together as lark's `Lark._load` puts a parser together from its cache, from
+    `tables()` instead: the same rules, terminals, LALR table and lexer, in lark's own classes
+    (lark_cython's parser and tokens where `compiled`).
+    """
+    made = tables()
     # lark_cython: lark's own lexer and LALR loop, compiled, a third faster; same results.
     plugins = _LARK_CYTHON.plugins if compiled and _LARK_CYTHON is not None else {}
-    return cls.open_from_package(
-        "fxcompat",
-        "fx.lark",
-        ("grammar",),
-        parser="lalr",
-        lexer="contextual",
-        maybe_placeholders=True,
-        cache=True,
-        _plugins=plugins,
-        **options,
-    )
+    parser = cls.__new__(cls)
+    parser.options = LarkOptions(
+        {"parser": "lalr", "lexer": "contextual", "maybe_placeholders": True,
+         "_plugins": plugins, **options}
+    )  # fmt: skip
+    parser.source_path = "fx.lark"
+    parser.rules, parser.terminals = rules(), made.terminals
+    parser._terminals_dict = {t.name: t for t in made.terminals}
+    parser.lexer_conf = LexerConf(made.terminals, re, made.ignore, skip_validation=True)
+    parser.lexer_conf.lexer_type = "contextual"
+    parser._prepare_callbacks()
+    parser.parser = _frontend(parser, made, plugins)
+    return parser
+
+
+def _frontend(parser: Lark, made: Tables, plugins: dict[str, Any]) -> ParsingFrontend:
+    """lark's parsing front end (its LALR parser over the shared table, and the lexer)."""
+    table = parse_table()
+    callbacks = parser._callbacks
+    parser_conf = ParserConf(parser.rules, callbacks, parser.options.start)
+    parser_conf.parser_type = "lalr"
+    lalr_class = plugins.get("LALR_Parser", lalr_parser.LALR_Parser)
+    lalr = lalr_class.__new__(lalr_class)
+    lalr._parse_table = table
+    lalr.parser = plugins.get("_Parser", lalr_parser._Parser)(table, callbacks, False)
+    frontend = ParsingFrontend.__new__(ParsingFrontend)
+    frontend.lexer_conf, frontend.parser_conf = parser.lexer_conf, parser_conf
+    frontend.options, frontend.parser, frontend.skip_lexer = parser.options, lalr, False
+    lexer_class = _compiled_lexer_class() if plugins else PlannedLexer
+    frontend.lexer = lexer_class(parser.lexer_conf, made.lexer, _REGEXES)
+    return frontend
+
+
+# Each state's compiled regex `match`, by pattern: shared by every parser of the process.
+_REGEXES: dict[str, Any] = {}
+
+
+@functools.cache
+def _compiled_lexer_class() -> type[PlannedLexer]:
+    return compiled_lexer_class(_LARK_CYTHON.lark_cython)
+
+
+def make_ready(parser: Lark) -> None:
+    """Readies all of `parser` that parsing readies as it goes: every row of the LALR table,
+    and a lexer with every state's regex compiled. For lark_cython's parser that lexer is
+    lark_cython's own, faster per token than `PlannedLexer` but slower to make (it makes
+    every state's lexer at once): worth it in a process that parses many files, such as the
+    workers of a batch."""
+    for row in parse_table().states.values():
+        row.keys()
+    frontend = parser.parser
+    planned = frontend.lexer
+    if not isinstance(planned, PlannedLexer):
+        return  # made ready before
+    if not frontend.options._plugins:
+        planned.prepare()
+        return
+    conf = copy(parser.lexer_conf)
+    conf.re_module = PlannedRegexes(planned.lexer_plan)  # type: ignore[assignment]
+    ready: Any = create_contextual_lexer(conf, frontend.parser, None, frontend.options)
+    # lark_cython's lexers compile their regexes when first used: lexing a space (ignored
+    # in every state) in each state uses them all.
+    cython = _LARK_CYTHON.lark_cython
+    parse_conf = cython.ParseConf(parse_table(), parser._callbacks, parser.options.start[0])
+    for state in range(len(parse_table().states)):
+        thread = cython.LexerThread.from_text(ready, " ")
+        with contextlib.suppress(EOFError):
+            ready.next_token(thread.state, cython.ParserState(parse_conf, thread, [state]))
+    frontend.lexer = ready
 
 
 @functools.cache
@@ -62,9 +150,7 @@ class _Recognizer(Lark):
     own tree copies a repetition's children at every reduction (quadratic in a long list)."""
 
     def _prepare_callbacks(self) -> None:
-        super()._prepare_callbacks()
-        for rule in list(self._callbacks):
-            self._callbacks[rule] = _nothing
+        self._callbacks = dict.fromkeys(self.rules, _nothing)
 
 
 def _nothing(children: list[Any]) -> None:
@@ -111,44 +197,25 @@ class BuildingLark(Lark):
     lock = threading.Lock()
 
     def _prepare_callbacks(self) -> None:
-        super()._prepare_callbacks()
+        # lark's own callbacks (the tree builder) would all be replaced: none are made.
         builder = self.options.transformer
         assert isinstance(builder, Builder)
         methods = builder.builders()
-        for rule in list(self._callbacks):
-            if isinstance(rule, Rule):
-                self._callbacks[rule] = _rule_callback(rule, methods.get(_rule_name(rule)))
+        kept = kept_by_rule()
+        self._callbacks = {
+            rule: _rule_callback(rule, methods.get(_rule_name(rule)), kept.get(rule))
+            for rule in self.rules
+        }
+        # A builder method named after a terminal converts its tokens, as in lark.
+        self._callbacks.update(_get_lexer_callbacks(builder, self.terminals))
 
 
 def _rule_name(rule: Rule) -> str:
     return str(rule.alias or rule.options.template_source or rule.origin.name)
 
 
-def _kept_children(rule: Rule) -> tuple[list[tuple[int, bool, int]], int]:
-    """Which of `rule`'s symbols its builder sees, as lark decides it.
-
-    Per kept symbol: (index, splice an inlined `_rule`'s children?, Nones to put before it,
-    one per missing `[optional]`); and the Nones after the last.
-    """
-    expansion = rule.expansion
-    flags = rule.options.empty_indices  # with maybe_placeholders: True where a None goes
-    if flags:
-        runs = "".join("1" if f else "0" for f in flags).split("0")
-        nones_before = [len(run) for run in runs]
-    else:
-        nones_before = [0] * (len(expansion) + 1)
-    kept, pending = [], 0
-    for index, symbol in enumerate(expansion):
-        pending += nones_before[index]
-        if rule.options.keep_all_tokens or not (isinstance(symbol, Terminal) and symbol.filter_out):
-            splice = not symbol.is_term and symbol.name.startswith("_")
-            kept.append((index, splice, pending))
-            pending = 0
-    return kept, pending + nones_before[len(expansion)]
-
-
 def _is_inlined(
-    rule: Rule, passes_single: bool, kept: list[tuple[int, bool, int]], trailing_nones: int
+    rule: Rule, passes_single: bool, kept: tuple[tuple[int, bool, int], ...], trailing_nones: int
 ) -> bool:
     """True when the rule needs no builder: a `_rule` (spliced into its parent) or a `?rule`
     alternative that always hands on its one child."""
@@ -158,10 +225,12 @@ def _is_inlined(
     return passes_single and children == 1 and not any(splice for _, splice, _ in kept)
 
 
-def _rule_callback(rule: Rule, method: Callable[[Any, list[Any]], Any] | None) -> Any:
-    kept, trailing_nones = _kept_children(rule)
+def _rule_callback(
+    rule: Rule, method: Callable[[Any, list[Any]], Any] | None, plan: KeptChildren | None
+) -> Any:
+    kept, trailing_nones = plan if plan is not None else kept_children(rule)
     passes_single = bool(rule.options.expand1) and not rule.alias
-    alone = kept == [(0, False, 0)] and len(rule.expansion) == 1 and not trailing_nones
+    alone = kept == ((0, False, 0),) and len(rule.expansion) == 1 and not trailing_nones
     if passes_single and alone:
         # `?a: b`: the child goes on as it is. Half an expression's reductions are these
         # (assign -> conditional -> binary -> unary -> postfix -> primary).
@@ -213,6 +282,7 @@ __all__ = [
     "Builder",
     "BuildingLark",
     "is_token",
+    "make_ready",
     "open_grammar",
     "trial_parser",
     "unboxed",

@@ -19,7 +19,7 @@ from lark.exceptions import UnexpectedInput
 from fxcompat import ast
 from fxcompat.astbuild import ToAst
 from fxcompat.diagnostics import Code, FxError
-from fxcompat.lalr import BuildingLark, open_grammar, trial_parser, unboxed
+from fxcompat.lalr import BuildingLark, make_ready, open_grammar, trial_parser, unboxed
 from fxcompat.recovery import recovered, syntax_error
 from fxcompat.source import Span
 
@@ -35,6 +35,14 @@ def _parser(compiled: bool = True) -> BuildingLark:
     assert isinstance(parser, BuildingLark)
     parser.builder = builder
     return parser
+
+
+def warm() -> None:
+    """Makes the parsers fully ready now (tables, lexer, the parser that names syntax errors),
+    as a process does when it first parses: call it in a parent before forking workers, so
+    they share it. Each process that parses many files gains by it (see `lalr.make_ready`)."""
+    make_ready(_parser())
+    make_ready(trial_parser())
 
 
 MAX_SOURCE_CHARS = 1 << 20  # course effects are tens of KB; a bigger input is a mistake
@@ -144,4 +152,4 @@ def _trial_error(text: str) -> UnexpectedInput:
     raise AssertionError("the two parsers disagree on whether the text parses")
 
 
-__all__ = ["ToAst", "parse", "too_deep"]
+__all__ = ["ToAst", "parse", "too_deep", "warm"]
