@@ -16,6 +16,7 @@ from collections.abc import Callable
 import numpy as np
 import pytest
 
+import fxcompat.content.frames as frames_module
 from fxcompat.content import tangent_frames, uv_sphere
 from fxcompat.content.tangents import TangentFrames, generate_normals
 from tests.tangent_cases import (
@@ -73,6 +74,17 @@ def interior_error(mesh: Mesh, mode: str, band: tuple[float, float] = (0.0, 1.0)
     inside = (u > 0) & (u < 1) & (v > band[0]) & (v < band[1])
     tangents = frames.tangents.astype(np.float64)
     return angle_in_normal_plane(tangents, analytic_tangents(uvs), normals)[inside]
+
+
+def joined(meshes: list[Mesh]) -> Mesh:
+    """One mesh made of `meshes` side by side, their faces re-indexed."""
+    offsets = np.cumsum([0] + [len(mesh[0]) for mesh in meshes[:-1]])
+    return (
+        np.vstack([mesh[0] for mesh in meshes]),
+        np.vstack([mesh[1] for mesh in meshes]),
+        np.vstack([mesh[2] for mesh in meshes]),
+        np.vstack([mesh[3] + offset for mesh, offset in zip(meshes, offsets, strict=True)]),
+    )
 
 
 def order(coarse: float, fine: float, doublings: int = 1) -> float:
@@ -289,6 +301,36 @@ def test_frames_are_deterministic(mode: str) -> None:
     for name in ("tangents", "binormals", "handedness", "fallback", "source", "faces"):
         np.testing.assert_array_equal(getattr(first, name), getattr(second, name))
     assert first.report == second.report
+
+
+@pytest.mark.parametrize("mode", MODES)
+@pytest.mark.parametrize(
+    "mesh",
+    [
+        # Edges too long for float32 (MikkTSpace mode computes them again, scaled by the
+        # largest edge of the whole mesh) beside short ones.
+        pytest.param(lambda: joined([welded_pole_sphere(1e30), torus_mesh(16)]), id="1e30-and-1"),
+        # Degenerate and zero-UV-area triangles, non-manifold edges, welded copies.
+        pytest.param(
+            lambda: joined([torus_mesh(16), *(messy_mesh(seed) for seed in range(20))]),
+            id="torus-and-messy",
+        ),
+    ],
+)
+def test_frames_do_not_depend_on_the_blocks_the_faces_are_worked_in(
+    mode: str, mesh: Callable[[], Mesh], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # Meshes of more than FACE_BLOCK faces are worked through block by block: every bit of the
+    # result must be the one a single block gives.
+    positions, normals, uvs, faces = mesh()
+    whole = tangent_frames(positions, normals, uvs, faces, mode=mode)
+    assert len(faces) < frames_module.FACE_BLOCK
+    monkeypatch.setattr(frames_module, "FACE_BLOCK", 7)
+    blocked = tangent_frames(positions, normals, uvs, faces, mode=mode)
+    fields = ("tangents", "binormals", "handedness", "normals", "fallback", "cancelled")
+    for name in (*fields, "source", "faces"):
+        np.testing.assert_array_equal(getattr(blocked, name), getattr(whole, name), err_msg=name)
+    assert blocked.report == whole.report
 
 
 # --- hard cases --------------------------------------------------------------------------------

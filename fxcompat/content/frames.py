@@ -3,12 +3,14 @@
 `tangents.py` (XNA mode and the entry point `tangent_frames`) and `mikktspace.py` (MikkTSpace
 mode) build on this module, so neither needs the other's internals: the record both return,
 row-wise arithmetic on (k, 3) float64 arrays (unit vectors and lengths without underflow or
-overflow, cross and dot products, per-vertex sums by `np.bincount`), and XNA's fallback tangent
-N x X (or N x Y), which both modes give where no regular frame exists.
+overflow, cross and dot products, per-vertex sums by `np.bincount`), XNA's fallback tangent
+N x X (or N x Y), which both modes give where no regular frame exists, and the blocks of faces
+both modes do their per-triangle work in.
 """
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass
 from typing import Any
 
@@ -21,6 +23,11 @@ F64 = NDArray[np.float64]
 F32 = NDArray[np.float32]
 Bool = NDArray[np.bool_]
 Index = NDArray[np.int64]
+
+# Faces per block of per-triangle work: a block's temporaries, arrays of a few hundred kB, stay
+# in the CPU's caches and are reused by the allocator, so only the results are full-size arrays
+# (2**13 to 2**15 measure alike; the Python overhead per block stays small).
+FACE_BLOCK = 1 << 14
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -127,10 +134,21 @@ def scatter_to_vertices(count: int, tri: Index, per_face: F64) -> F64:
     return np.stack([summed(np.ascontiguousarray(column)) for column in per_face.T], axis=1)
 
 
-def corner_columns(values: F64, tri: Index) -> list[F64]:
-    """values[tri, k] as an (m, 3) array for each column k of `values`: np.take of a contiguous
-    column gathers several times faster than indexing rows."""
-    return [np.take(np.ascontiguousarray(values[:, k]), tri) for k in range(values.shape[1])]
+def face_blocks(count: int) -> Iterator[slice]:
+    """Slices of `FACE_BLOCK` faces covering `count` faces."""
+    for start in range(0, count, FACE_BLOCK):
+        yield slice(start, start + FACE_BLOCK)
+
+
+def columns_of(values: NDArray[Any], dtype: type = np.float64) -> list[NDArray[Any]]:
+    """Contiguous copies of the columns of `values` (for `corner_columns`)."""
+    return [np.ascontiguousarray(values[:, k], dtype=dtype) for k in range(values.shape[1])]
+
+
+def corner_columns(columns: list[F64], tri: Index) -> list[F64]:
+    """column[tri] for each of the contiguous `columns` (see `columns_of`), shaped like `tri`:
+    np.take of a contiguous column gathers several times faster than indexing rows."""
+    return [np.take(column, tri) for column in columns]
 
 
 def per_vertex_sums(corners: Index, weights: NDArray[Any], count: int) -> F64:
@@ -150,14 +168,17 @@ def fallback_tangents(nrm: F64) -> F64:
 __all__ = [
     "F32",
     "F64",
+    "FACE_BLOCK",
     "SQUARE_MAX",
     "SQUARE_MIN",
     "Bool",
     "Index",
     "TangentFrames",
+    "columns_of",
     "corner_columns",
     "cross_rows",
     "dot_rows",
+    "face_blocks",
     "fallback_tangents",
     "per_vertex_sums",
     "row_lengths",

@@ -58,31 +58,25 @@ per-face (m,) values broadcast along contiguous rows (numpy is several times slo
 arrays. Where the reference's face order matters (edge pairing on non-manifold edges, which
 corner a degenerate triangle copies, the numbering of split vertices) the face-order rank of a
 corner, 3f + i, is used instead.
+
+Memory: the per-corner geometry (edges, directions, corner angles; `mikktspace_geometry.py`)
+is computed in blocks of faces, so only its results are full-size; indices stay int64 (numpy
+converts smaller index arrays to int64 on every gather and scatter); the arrays of one step are
+dropped before the next one's are made. A million triangles need about 220 bytes each at the
+peak, the result included (`bench/tangents.py` measures it).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
-from numpy.typing import NDArray
 
-from fxcompat.content.frames import (
-    F64,
-    SQUARE_MAX,
-    SQUARE_MIN,
-    Bool,
-    Index,
-    TangentFrames,
-    cross_rows,
-    fallback_tangents,
-    scaled_length,
-)
+from fxcompat.content.frames import F64, Bool, Index, TangentFrames, cross_rows, fallback_tangents
+from fxcompat.content.mikktspace_geometry import NEXT, Geometry, geometry
 from fxcompat.content.mikktspace_spaces import (
     AXIS,
     BINORMAL,
-    F32,
     REGULAR,
     U64,
     UNWEIGHTED,
@@ -90,16 +84,12 @@ from fxcompat.content.mikktspace_spaces import (
     Hashes,
     Signs,
     Spaces,
-    Vec,
     append_space,
-    each,
     mix64,
     rank,
     tangent_spaces,
 )
-from fxcompat.content.tol import tol
 
-_NEXT, _PREV = [1, 2, 0], [2, 0, 1]  # rows of corner i + 1 and i - 1
 _KIND_NAMES = {UNWEIGHTED: "fallback_unweighted", BINORMAL: "fallback_binormal"}
 
 
@@ -118,22 +108,28 @@ def mikktspace_frames(
     Returns:
         `TangentFrames` of k >= n output vertices; `faces` holds the re-indexed triangles.
     """
-    mesh = _Mesh.gather(pos, nrm, uv, tri)
-    degenerate = _coincident_corners(mesh.edge)
-    du, dv, orient = _triangle_directions(mesh)
-    zero_uv = (orient == 0) & ~degenerate
-    orient[degenerate] = 0
-    good = orient != 0  # the triangles that contribute
-    pairs = _pair_edges(mesh, degenerate, len(pos))
+    labels = _weld(pos, nrm, uv)
+    geo = geometry(pos, nrm, uv, tri)
+    orient, degenerate, zero_uv = geo.orient, geo.degenerate, geo.zero_uv
+    good = orient != 0  # the triangles that contribute (decided before any handedness is lent)
+    welded = np.take(labels, tri.T)  # (3, m) weld label of each corner's vertex
+    one, other = _pair_edges(welded, degenerate, len(pos))
     if zero_uv.any():
-        orient = _resolve_orientation(orient, zero_uv, pairs)
-    links = _corner_links(pairs, orient)
-    group, first = _fan_groups(*links, mesh, len(pos))
-    corners = _corners(mesh, du, dv, np.tile(orient, 3), good, group, first, nrm)
+        orient = _resolve_orientation(orient, zero_uv, one, other)
+    ahead, head = _corner_links(one, other, orient)
+    del one, other
+    group, first = _fan_groups(ahead, head, welded, len(pos))
+    del ahead, head, welded
+    corners = _corners(geo, orient, good, group, first, tri, nrm)
+    del geo, group  # the corners own them now, and the spaces the groups
     spaces = tangent_spaces(corners)
-    space = _copy_for_degenerate(spaces, mesh, np.tile(degenerate, 3))
-    space = _share_axis_frames(spaces, space, len(tri))
-    out = _output_vertices(mesh, tri, space, spaces.first, len(pos))
+    del corners
+    space = _copy_for_degenerate(spaces, labels, tri, degenerate)
+    space, shared = _share_axis_frames(spaces, space, len(tri))
+    # Without welds across input vertices or shared axis frames, each space lies at one vertex.
+    apart = not shared and np.array_equal(labels, np.arange(len(pos)))
+    out = _output_vertices(tri, space, spaces.first, len(pos), apart)
+    del space
     report = {
         **report,
         "zero_uv_area_triangles": int(zero_uv.sum()),
@@ -143,40 +139,7 @@ def mikktspace_frames(
     return _result(out, spaces, nrm, report)
 
 
-# --- input arrays and welding ------------------------------------------------------------------
-
-
-@dataclass(frozen=True, slots=True)
-class _Mesh:
-    # The mesh per corner, each array (3, m): edge the edge from corner i to i + 1 (float64);
-    # n the vertex normal (float32, for the corner angles); u, v the UV; welded the weld label
-    # of the corner's vertex; vertex the input vertex. (A corner's face-order rank is `rank`.)
-    edge: Vec
-    n: Vec
-    u: F64
-    v: F64
-    welded: Index
-    vertex: Index
-
-    @staticmethod
-    def gather(pos: F64, nrm: F64, uv: F64, tri: Index) -> _Mesh:
-        """Per-corner arrays (np.take of contiguous columns, the fastest gather numpy has)."""
-        vertex = np.ascontiguousarray(tri.T)
-
-        def column(values: F64, k: int, dtype: type = np.float64) -> NDArray[Any]:
-            return np.take(np.ascontiguousarray(values[:, k], dtype=dtype), vertex)
-
-        edge = each((column(pos, 0), column(pos, 1), column(pos, 2)), _edges)
-        n = (column(nrm, 0, np.float32), column(nrm, 1, np.float32), column(nrm, 2, np.float32))
-        welded = np.take(_weld(pos, nrm, uv), vertex)
-        return _Mesh(edge, n, column(uv, 0), column(uv, 1), welded, vertex)
-
-
-def _edges(corner: F64) -> F64:
-    """(3, m) differences corner i + 1 - corner i of a (3, m) per-corner array."""
-    edge = corner[_NEXT]
-    edge -= corner
-    return edge
+# --- sorting and welding -----------------------------------------------------------------------
 
 
 def _from_order(order: Index, faces: int) -> Index:
@@ -186,7 +149,7 @@ def _from_order(order: Index, faces: int) -> Index:
 
 
 def _stable_order(keys: Index, bound: int) -> Index:
-    """np.argsort(keys, kind="stable") for int64 keys in [0, bound)."""
+    """np.argsort(keys, kind="stable") for int64 keys in [0, bound) (`keys` is consumed)."""
     return _sorted(keys, bound)[0]
 
 
@@ -194,12 +157,17 @@ def _sorted(keys: Index, bound: int) -> tuple[Index, Index]:
     """The stable sorting order of int64 `keys` in [0, bound), and the sorted keys.
 
     Packing each position into the key's low bits and sorting values is several times faster
-    than numpy's stable argsort; where the packed value would overflow, argsort is used.
+    than numpy's stable argsort; where the packed value would overflow, argsort is used. The
+    packing and sorting are done in `keys` itself, which becomes the sorted keys.
     """
     bits = max(len(keys) - 1, 1).bit_length()
     if bound < 2 ** (63 - bits):
-        packed = np.sort((keys << bits) | np.arange(len(keys)))
-        return packed & ((1 << bits) - 1), packed >> bits
+        keys <<= bits
+        keys |= np.arange(len(keys))
+        keys.sort()
+        order = keys & ((1 << bits) - 1)
+        keys >>= bits
+        return order, keys
     order = np.argsort(keys, kind="stable").astype(np.int64)
     return order, keys[order]
 
@@ -221,15 +189,28 @@ def _weld(pos: F64, nrm: F64, uv: F64) -> Index:
 
 
 def _colliding(rows: F64) -> Index:
-    """Indices of the rows whose hash equals another row's (every equal row among them)."""
+    """Indices of the rows whose hash equals another row's (every equal row among them), in
+    increasing order.
+
+    Sorting the hashes (not an argsort) finds the repeated ones; a bitmap of their low bits
+    picks the few rows that may have one, which are then checked exactly.
+    """
+    none = np.zeros(0, dtype=np.int64)
     if len(rows) < 2:
-        return np.zeros(0, dtype=np.int64)
+        return none
     digest = _digest(np.ascontiguousarray(rows).view(U64))
-    order = np.argsort(digest)
-    sorted_digest = digest[order]
-    same = sorted_digest[1:] == sorted_digest[:-1]
-    repeated = np.r_[same, False] | np.r_[False, same]
-    return np.sort(order[repeated])
+    sorted_digest = np.sort(digest)
+    repeated = sorted_digest[1:][sorted_digest[1:] == sorted_digest[:-1]]
+    if not repeated.size:
+        return none
+    repeated = repeated[np.r_[True, repeated[1:] != repeated[:-1]]]
+    mask = U64((1 << (8 * len(repeated)).bit_length()) - 1)  # at most 1/8 of it set
+    bitmap = np.zeros(int(mask) + 1, dtype=np.bool_)
+    bitmap[repeated & mask] = True
+    maybe = np.flatnonzero(bitmap[digest & mask])
+    at = np.minimum(np.searchsorted(repeated, digest[maybe]), len(repeated) - 1)
+    colliding: Index = maybe[repeated[at] == digest[maybe]]
+    return colliding
 
 
 def _digest(bits: Hashes) -> Hashes:
@@ -264,109 +245,66 @@ def _weld_rows(rows: F64) -> Index:
     return labels
 
 
-# --- triangles and their connectivity ----------------------------------------------------------
+# --- connectivity ------------------------------------------------------------------------------
 
 
-def _coincident_corners(edge: Vec) -> Bool:
-    """(m,) True for triangles with two corners at exactly the same position (a zero edge:
-    x - y == 0 exactly when x == y, for finite floats)."""
-    zero = (edge[0] == 0) & (edge[1] == 0) & (edge[2] == 0)
-    degenerate: Bool = zero[0] | zero[1] | zero[2]
-    return degenerate
+def _pair_edges(welded: Index, degenerate: Bool, vertex_count: int) -> tuple[Index, Index]:
+    """The pairs of half-edges that are the two sides of one edge, as two arrays (one, other).
 
-
-def _triangle_directions(mesh: _Mesh) -> tuple[Vec, Vec, Signs]:
-    """Per triangle: unit dP/du and dP/dv directions ((m,) arrays) and the handedness (m,).
-
-    Handedness +1 where the UV determinant in the clockwise (XNA) corner order is negative,
-    i.e. where the reference, run on the counter-clockwise mesh, calls the triangle
-    "orientation preserving"; 0 where the determinant or a gradient is zero or not finite (the
-    triangle contributes nothing). The directions are Lengyel's numerators times sign(det),
-    normalized, which never divides by a tiny determinant.
+    Half-edge c runs from corner c to the next corner of its face (between welded vertices,
+    `welded` (3, m)). It pairs with a half-edge of another non-degenerate triangle running the
+    other way between the same two vertices: for each vertex pair, the k-th half-edge of one
+    direction (in face order) with the k-th of the other, which is what the reference's greedy
+    pairing gives.
     """
-    q1 = each(mesh.edge, lambda e: e[0])  # p1 - p0
-    q2 = each(mesh.edge, lambda e: -e[2])  # p2 - p0
-    s1, s2 = mesh.u[1] - mesh.u[0], mesh.u[2] - mesh.u[0]
-    t1, t2 = mesh.v[1] - mesh.v[0], mesh.v[2] - mesh.v[0]
-    det = s1 * t2 - s2 * t1
-    sign = np.sign(det)
-    with np.errstate(over="ignore", invalid="ignore"):
-        du, inverse_u = _normalized(_combine(t2, q1, -t1, q2), sign)
-        dv, inverse_v = _normalized(_combine(s1, q2, -s2, q1), sign)
-    usable = (det != 0) & (inverse_u != 0) & (inverse_v != 0)
-    orient = (-sign * usable).astype(np.int8)
-    if not usable.all():
-        du, dv = each(du, lambda d: d * usable), each(dv, lambda d: d * usable)
-    return du, dv, orient
-
-
-def _combine(a: F64, x: Vec, b: F64, y: Vec) -> Vec:
-    """a x + b y, component by component."""
-    return (a * x[0] + b * y[0], a * x[1] + b * y[1], a * x[2] + b * y[2])
-
-
-def _normalized(vector: Vec, sign: F64) -> tuple[Vec, F64]:
-    """`vector` times `sign` divided by its length, and sign / length (0 for a zero or
-    non-finite vector)."""
-    x, y, z = vector
-    square = x * x + y * y + z * z
-    safe = (square > SQUARE_MIN) & (square < SQUARE_MAX)  # no square under- or overflowed
-    length = np.sqrt(square)
-    if not safe.all():
-        with np.errstate(invalid="ignore"):
-            length[~safe] = scaled_length(x[~safe], y[~safe], z[~safe])
-    finite = np.isfinite(length) & (length > 0)
-    inverse = np.divide(sign, length, out=np.zeros_like(length), where=finite)
-    if finite.all() or all(np.isfinite(c).all() for c in vector):  # then c * 0 = 0 where unused
-        return each(vector, lambda c: c * inverse), inverse
-    return each(vector, lambda c: np.where(finite, c * inverse, 0.0)), inverse
-
-
-def _dot(a: Vec, b: Vec) -> NDArray[Any]:
-    result: NDArray[Any] = a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-    return result
-
-
-def _cross3(a: Vec, b: Vec) -> Vec:
-    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
-
-
-def _pair_edges(mesh: _Mesh, degenerate: Bool, vertex_count: int) -> Index:
-    """(p, 2) pairs of half-edges that are the two sides of one edge.
-
-    Half-edge c runs from corner c to the next corner of its face (between welded vertices).
-    It pairs with a half-edge of another non-degenerate triangle running the other way between
-    the same two vertices: for each vertex pair, the k-th half-edge of one direction (in face
-    order) with the k-th of the other, which is what the reference's greedy pairing gives.
-    """
-    start, end = mesh.welded.ravel(), mesh.welded[_NEXT].ravel()
-    keys = (np.minimum(start, end) * vertex_count + np.maximum(start, end)) * 2 + (start < end)
-    keys += 1  # 0 is for the half-edges of degenerate triangles: sorted first, never paired
-    if degenerate.any():
-        keys[np.tile(degenerate, 3)] = 0
-    bound = 2 * vertex_count * vertex_count + 1
-    order, sorted_keys = _sorted(keys, bound)
-    low, high = sorted_keys[:-1], sorted_keys[1:]
-    if not np.any((low == high) & (low > 0)):  # the usual case: no edge has a third side
-        at = np.flatnonzero(((low & 1) == 1) & (high == low + 1))
-        return np.stack([order[at], order[at + 1]], axis=1)
+    bound = 2 * vertex_count * vertex_count + 2
+    order, keys = _sorted(_edge_keys(welded, degenerate, vertex_count), bound)
+    skip = 3 * int(np.count_nonzero(degenerate))  # their keys, 0, are sorted first
+    if not np.any(keys[skip:-1] == keys[skip + 1 :]):  # the usual case: no edge has a third side
+        keys >>= 1  # now the two sides of an edge have equal keys, next to each other
+        at = skip + np.flatnonzero(keys[skip:-1] == keys[skip + 1 :])
+        del keys
+        return order[at], order[at + 1]
     # Runs of more than one: rank them in face order, as the reference does.
+    del order, keys
+    keys = _edge_keys(welded, degenerate, vertex_count)
     by_face = _stable_order(keys[_from_order(np.arange(len(keys)), len(degenerate))], bound)
     order = _from_order(by_face, len(degenerate))
     sorted_keys = keys[order]
     first = np.flatnonzero(np.r_[True, sorted_keys[1:] != sorted_keys[:-1]])
     length = np.diff(np.r_[first, len(keys)])
     run_key = sorted_keys[first]
-    # A run of one direction (odd key) directly followed by the other direction (key + 1).
-    runs = np.flatnonzero((run_key[:-1] % 2 == 1) & (run_key[1:] == run_key[:-1] + 1))
+    # A run of one direction (even key) directly followed by the other direction (key + 1).
+    low, high = run_key[:-1], run_key[1:]
+    runs = np.flatnonzero((low % 2 == 0) & (low > 0) & (high == low + 1))
     count = np.minimum(length[runs], length[runs + 1])
     run = np.repeat(runs, count)
     rank = np.arange(len(run)) - np.repeat(np.cumsum(count) - count, count)
-    return np.stack([order[first[run] + rank], order[first[run + 1] + rank]], axis=1)
+    return order[first[run] + rank], order[first[run + 1] + rank]
 
 
-def _resolve_orientation(orient: Signs, pending: Bool, pairs: Index) -> Signs:
-    """Handedness for the triangles that contribute nothing, from their edge neighbours.
+def _edge_keys(welded: Index, degenerate: Bool, vertex_count: int) -> Index:
+    """(3m,) key of each half-edge: 2 (vertex pair) + 2 + direction (1 from the smaller
+    vertex), so the two sides of an edge differ only in the last bit; 0 for the half-edges of
+    degenerate triangles (sorted first, never paired). Built row by row in place, so its only
+    temporaries are (m,)."""
+    keys = np.zeros(welded.shape, dtype=np.int64)
+    for i, row in enumerate(keys):
+        start, end = welded[i], welded[NEXT[i]]
+        np.minimum(start, end, out=row)
+        row *= vertex_count
+        row += np.maximum(start, end)
+        row *= 2
+        row += start < end
+        row += 2
+    if degenerate.any():
+        keys[:, degenerate] = 0
+    return keys.ravel()
+
+
+def _resolve_orientation(orient: Signs, pending: Bool, one: Index, other: Index) -> Signs:
+    """Handedness for the triangles that contribute nothing, from their edge neighbours
+    (`one`, `other`: the paired half-edges).
 
     Rounds of a synchronous majority vote of the neighbours already decided (ties give +1),
     until no undecided triangle has a decided neighbour; the rest stay 0 and stay alone.
@@ -375,7 +313,7 @@ def _resolve_orientation(orient: Signs, pending: Bool, pairs: Index) -> Signs:
     orient = orient.copy()
     faces = len(orient)
     across = np.full(3 * faces, -1, dtype=np.int64)
-    across[pairs[:, 0]], across[pairs[:, 1]] = pairs[:, 1] % faces, pairs[:, 0] % faces
+    across[one], across[other] = other % faces, one % faces
     neighbour = across.reshape(3, faces).T
     todo = np.flatnonzero(pending)
     while todo.size:
@@ -389,31 +327,45 @@ def _resolve_orientation(orient: Signs, pending: Bool, pairs: Index) -> Signs:
     return orient
 
 
-def _corner_links(pairs: Index, orient: Signs) -> tuple[Index, Index]:
+def _corner_links(one: Index, other: Index, orient: Signs) -> tuple[Index, Bool]:
     """(3m,) each corner's neighbouring corner at the same welded vertex across the corner's
-    outgoing edge (ahead) and across its incoming edge (behind); the corner itself where
-    there is none. Corners link only between triangles of the same, decided handedness: that
-    is what splits a vertex into groups.
+    outgoing edge (ahead; the corner itself where there is none), and (3m,) True for the
+    corners no other corner links to (the heads of paths; `_behind` gives the links back).
+    Corners link only between triangles of the same, decided handedness: that is what splits
+    a vertex into groups.
 
     For paired half-edges h1, h2 (h2 runs back into h1's start): ahead of h1's start corner is
     h2's end corner, next(h2); behind h1's end corner next(h1) is h2's start corner, h2.
     """
     faces = len(orient)
     if not (faces and orient[0] != 0 and np.all(orient == orient[0])):
-        side = orient[pairs % faces]
-        pairs = pairs[(side[:, 0] != 0) & (side[:, 0] == side[:, 1])]
-    one, other = pairs[:, 0], pairs[:, 1]
-    # The next corner of the same face is one row down, the last row wrapping to the first.
-    next_one = np.where(one >= 2 * faces, one - 2 * faces, one + faces)
-    next_other = np.where(other >= 2 * faces, other - 2 * faces, other + faces)
+        side_one, side_other = orient[one % faces], orient[other % faces]
+        keep = (side_one != 0) & (side_one == side_other)
+        one, other = one[keep], other[keep]
+    next_one, next_other = _next_corner(one, faces), _next_corner(other, faces)
     ahead = np.arange(3 * faces, dtype=np.int64)
-    behind = ahead.copy()
     ahead[one], ahead[other] = next_other, next_one
-    behind[next_one], behind[next_other] = other, one
-    return ahead, behind
+    head = np.ones(3 * faces, dtype=np.bool_)
+    head[next_one], head[next_other] = False, False
+    return ahead, head
 
 
-def _fan_groups(ahead: Index, behind: Index, mesh: _Mesh, n: int) -> tuple[Index, Index]:
+def _next_corner(corner: Index, faces: int) -> Index:
+    """The next corner of the same face: one row down, the last row wrapping to the first."""
+    following: Index = np.where(corner >= 2 * faces, corner - 2 * faces, corner + faces)
+    return following
+
+
+def _behind(ahead: Index) -> Index:
+    """The inverse links of `ahead`: the corner linking to each corner (itself where none).
+    Distinct corners never link to one corner (each half-edge has at most one partner)."""
+    behind = np.arange(ahead.size, dtype=np.int64)
+    linked = np.flatnonzero(ahead != behind)
+    behind[ahead[linked]] = linked
+    return behind
+
+
+def _fan_groups(ahead: Index, head: Bool, welded: Index, n: int) -> tuple[Index, Index]:
     """(3m,) group id of each corner, and (G,) a corner of each group (face-order rank; the
     first corner where the group's vertex has more than one group).
 
@@ -423,17 +375,15 @@ def _fan_groups(ahead: Index, behind: Index, mesh: _Mesh, n: int) -> tuple[Index
     the group is the vertex. The corners of other vertices (two paths or more: mirror seams,
     bow-ties; or several closed fans) are labelled by `_walk_labels`.
     """
-    vertex, faces = mesh.welded.ravel(), mesh.u.shape[1]
-    corner = np.arange(ahead.size, dtype=np.int64)
+    vertex, faces = welded.ravel(), welded.shape[1]
     size = np.bincount(vertex, minlength=n)
-    head = behind == corner
-    paths = np.bincount(vertex, weights=head, minlength=n) if head.any() else np.zeros(n)
+    heads = np.flatnonzero(head)
+    paths = np.bincount(vertex[heads], minlength=n)
     # Any corner of a closed fan can start its walk: whichever one the repeated-index
     # assignment keeps. Where a vertex is one group, its corners all get its space, so which
     # corner stands for the group's first one does not change the output.
     seed = np.zeros(n, dtype=np.int64)
-    seed[vertex] = corner
-    heads = np.flatnonzero(head)
+    seed[vertex] = np.arange(ahead.size, dtype=np.int64)
     if heads.size:  # on a closed, consistently oriented mesh every corner is linked both ways
         lone = heads[paths[vertex[heads]] == 1]
         seed[vertex[lone]] = lone
@@ -449,7 +399,7 @@ def _fan_groups(ahead: Index, behind: Index, mesh: _Mesh, n: int) -> tuple[Index
         rest = np.flatnonzero(~whole[vertex])
     if rest.size:
         smallest = _walk_labels(
-            ahead, behind, rest, rank(rest, faces), int(size[vertex[rest]].max())
+            ahead, _behind(ahead), rest, rank(rest, faces), int(size[vertex[rest]].max())
         )
         unique, inverse = np.unique(smallest, return_inverse=True)
         group[rest] = len(first) + inverse.ravel()
@@ -461,11 +411,13 @@ def _walk_lengths(ahead: Index, seeds: Index) -> Index:
     """Corners met following `ahead` from each seed until a path ends or the fan closes."""
     count = np.ones(len(seeds), dtype=np.int64)
     at, start, live = seeds, seeds, np.arange(len(seeds))
+    steps = 1
     while live.size:
         step = ahead[at]
         going = (step != at) & (step != start)
+        count[live[~going]] = steps  # the walks that end here (cheaper than adding to all)
         live, at, start = live[going], step[going], start[going]
-        count[live] += 1
+        steps += 1
     return count
 
 
@@ -486,70 +438,35 @@ def _walk_labels(ahead: Index, behind: Index, corners: Index, ranks: Index, size
     return best
 
 
-# --- per-corner contributions ------------------------------------------------------------------
-
-
 def _corners(
-    mesh: _Mesh, du: Vec, dv: Vec, sign: Signs, good: Bool, group: Index, first: Index, nrm: F64
+    geometry: Geometry,
+    orient: Signs,
+    good: Bool,
+    group: Index,
+    first: Index,
+    tri: Index,
+    nrm: F64,
 ) -> Corners:
-    """The per-corner quantities of a mesh whose groups are known.
-
-    The corner-angle weights are computed in float32 (relative error about 1e-7, far below
-    what a weight needs; the reference computes them in float32 too), which halves the memory
-    traffic of the largest arrays; directions and sums stay float64. Angles do not depend on
-    scale, so the edges are first scaled by a power of two (exactly) that brings the largest
-    to about 1: products of float32 edges then neither overflow nor underflow for meshes from
-    1e-300 to 1e300 across.
-    """
-    largest = max(max(float(e.max(initial=0.0)), -float(e.min(initial=0.0))) for e in mesh.edge)
-    exponent = int(np.frexp(largest)[1]) if largest > 0 else 0
-    if abs(exponent) < 60:  # float32 holds the edges: cast, then scale exactly in float32
-        edge = each(mesh.edge, lambda e: e.astype(np.float32))
-        for e in edge:
-            e *= np.float32(2.0**-exponent)
-    else:
-        edge = each(mesh.edge, lambda e: (e * 2.0**-exponent).astype(np.float32))
-    angle = _corner_angles(edge, mesh.n)
-    # |du projected| = sqrt(1 - (n.du)^2) for unit du and n; factored for accuracy near 1.
-    along = _dot(mesh.n, each(du, lambda d: d.astype(np.float32)))
-    projected = np.sqrt(np.maximum((1.0 - along) * (1.0 + along), 0.0, dtype=np.float32))
-    usable = (projected > tol.tangent_parallel_rel) & good
-    weight = np.divide(angle, projected, out=np.zeros_like(angle), where=usable)
+    """The per-corner quantities of a mesh whose groups are known (`orient` the handedness
+    after the triangles that contribute nothing took their neighbours')."""
+    g = geometry
     roots = _from_order(first, len(good))
-    return Corners(mesh.n, angle, weight, du, dv, good, group, sign, mesh.vertex.ravel(),
-                    first, roots, nrm)  # fmt: skip
-
-
-def _corner_angles(edge: Vec, n: Vec) -> F32:
-    """(3, m) angle at each corner between its two edges projected onto the normal's plane.
-
-    With a = previous - this and b = next - this, projecting leaves n.(a x b) unchanged and
-    turns a.b into a.b - (n.a)(n.b); a x b is the same at the three corners of a triangle.
-    atan2 keeps sharp and flat corners accurate where acos(dot) loses half the digits. An
-    edge along the normal projects to zero; the reference then takes the cosine as 0 (it does
-    not normalize a zero vector), so such a corner weighs pi/2, here too.
-    """
-    before = each(edge, lambda e: e[_PREV])  # edge i - 1: corner i - 1 -> i
-    face = _cross3(each(before, lambda e: -e[0]), each(edge, lambda e: e[0]))
-    across = np.abs(_dot(n, face))
-    along = _dot(n, before) * _dot(n, edge) - _dot(before, edge)
-    angle: F32 = np.arctan2(across, along)
-    flat = np.flatnonzero(across.ravel() == 0)  # candidates: both vanish for a zero edge
-    np.put(angle, flat[along.ravel()[flat] == 0], np.float32(np.pi / 2))
-    return angle
+    return Corners(g.angle, g.weight, g.du, g.dv, good, group, orient, tri, first, roots, nrm)
 
 
 # --- degenerate triangles, shared axis frames and output vertices --------------------------------
 
 
-def _copy_for_degenerate(spaces: Spaces, mesh: _Mesh, bad: Bool) -> Index:
-    """(3m,) each corner's space, where corners of degenerate triangles (`bad`, per corner)
-    take the space of the first other corner (in face order) at their welded vertex, as in the
-    reference; with none, they keep their own (a lone, empty group: the axis fallback)."""
+def _copy_for_degenerate(spaces: Spaces, labels: Index, tri: Index, degenerate: Bool) -> Index:
+    """(3m,) each corner's space, where corners of degenerate triangles take the space of the
+    first other corner (in face order) at their welded vertex (`labels` (n,) the weld labels),
+    as in the reference; with none, they keep their own (a lone, empty group: the axis
+    fallback)."""
     space = spaces.of_corner
-    if not bad.any():
+    if not degenerate.any():
         return space
-    welded, faces = mesh.welded.ravel(), len(space) // 3
+    welded, faces = np.take(labels, tri.T).ravel(), len(tri)
+    bad = np.tile(degenerate, 3)
     first = np.full(int(welded.max()) + 1, len(space), dtype=np.int64)
     others = np.flatnonzero(~bad)
     np.minimum.at(first, welded[others], rank(others, faces))
@@ -562,21 +479,26 @@ def _copy_for_degenerate(spaces: Spaces, mesh: _Mesh, bad: Bool) -> Index:
     return space
 
 
-def _share_axis_frames(spaces: Spaces, space: Index, faces: int) -> Index:
+def _share_axis_frames(spaces: Spaces, space: Index, faces: int) -> tuple[Index, bool]:
     """Corners whose frame is the axis frame take one of two shared spaces (w = -1, and w = +1,
     the last row, which unreferenced vertices get too): the frame depends only on the normal
-    and w, so the corners of a vertex that have it need one output vertex, not one each."""
-    axis_rows = (np.zeros((2, 3)), np.array([-1.0, 1.0]), np.full(2, AXIS), np.zeros(2, bool))
+    and w, so the corners of a vertex that have it need one output vertex, not one each.
+    Returns each corner's space and whether any corner took a shared one."""
+    axis = spaces.kind == AXIS
+    axis_rows = (np.zeros((2, 3)), np.array([-1.0, 1.0]), np.full(2, AXIS, dtype=np.int8),
+                 np.zeros(2, bool))  # fmt: skip
     append_space(spaces, *axis_rows, np.full(2, len(space)))
-    corners = np.flatnonzero(spaces.kind[space] == AXIS)
+    if not axis.any():
+        return space, False
+    corners = np.flatnonzero(axis[space])
     if not corners.size:
-        return space
+        return space, False
     shared = len(spaces.sign) - 2 + (spaces.sign[space[corners]] > 0)
     spaces.first[space[corners]] = len(space)
     np.minimum.at(spaces.first, shared, rank(corners, faces))
     space = space.copy()
     space[corners] = shared
-    return space
+    return space, True
 
 
 @dataclass(frozen=True, slots=True)
@@ -588,29 +510,29 @@ class _Output:
     faces: Index
 
 
-def _output_vertices(mesh: _Mesh, tri: Index, space: Index, first: Index, n: int) -> _Output:
+def _output_vertices(tri: Index, space: Index, first: Index, n: int, apart: bool) -> _Output:
     """One output vertex per distinct (input vertex, tangent space) among the corners.
 
     Input vertex v keeps index v for the space of its first corner (in face order); its other
     spaces become vertices n, n + 1, ... in the order of their first corners. Unreferenced
     vertices get the last space (the axis frame with w = +1, see `_share_axis_frames`).
-    `first` holds the face-order rank of each space's first corner.
+    `first` holds the face-order rank of each space's first corner; `apart` True says that
+    each space lies at one input vertex (otherwise that is checked).
     """
     corners, spaces = len(space), len(first)
-    vertex, by_rank = mesh.vertex.ravel(), tri.ravel()
-    if np.array_equal(vertex, by_rank[np.minimum(first[space], corners - 1)]):
-        key = space  # the usual case: each space lies at one input vertex
+    by_rank = tri.ravel()
+    if apart or corners == 0 or _one_vertex_each(tri, space, first):  # the usual case
+        key = space
     else:
-        keys = vertex * spaces + space
-        order = _stable_order(keys, n * spaces)
-        sorted_keys = keys[order]
+        keys = tri.T.ravel() * spaces + space
+        order, sorted_keys = _sorted(keys, n * spaces)
         start = np.r_[True, sorted_keys[1:] != sorted_keys[:-1]]
         key = np.zeros(corners, dtype=np.int64)
         key[order] = np.cumsum(start) - 1
         first = np.minimum.reduceat(rank(order, len(tri)), np.flatnonzero(start))
     used = first < corners
     first = first[used]
-    key = (np.cumsum(used) - 1)[key]
+    remap = np.cumsum(used) - 1  # key -> used key
     key_vertex = by_rank[first]
     earliest = np.full(n, corners, dtype=np.int64)
     np.minimum.at(earliest, key_vertex, first)
@@ -621,8 +543,16 @@ def _output_vertices(mesh: _Mesh, tri: Index, space: Index, first: Index, n: int
     source = np.concatenate([np.arange(n), key_vertex[extra]])
     out_space = np.full(len(source), spaces - 1, dtype=np.int64)
     out_space[index] = space[_from_order(first, len(tri))]
-    faces = np.ascontiguousarray(index[key].reshape(3, -1).T)
+    faces = np.zeros((0, 3), dtype=np.int64)
+    if corners:  # taking from the transposed keys writes (m, 3) faces directly
+        faces = np.take(index[remap], key.reshape(3, -1).T)
     return _Output(source, out_space, faces)
+
+
+def _one_vertex_each(tri: Index, space: Index, first: Index) -> bool:
+    """Whether every corner lies at the input vertex of its space's first corner."""
+    owner = tri.ravel()[np.minimum(first, len(space) - 1)]
+    return np.array_equal(tri.T, np.take(owner, space.reshape(3, -1)))
 
 
 def _result(out: _Output, spaces: Spaces, nrm: F64, report: dict[str, int]) -> TangentFrames:

@@ -32,6 +32,7 @@ U64 = np.uint64
 F32 = NDArray[np.float32]
 Hashes = NDArray[np.uint64]
 Signs = NDArray[np.int8]  # handedness per triangle or corner: +1, -1, or 0 (none yet)
+Kinds = NDArray[np.int8]  # frame kind per tangent space: REGULAR ... AXIS
 Vec = tuple[NDArray[Any], NDArray[Any], NDArray[Any]]  # x, y, z arrays of one shape
 
 # Frame kinds of a tangent space: the reference's frame, then the fallbacks in the order tried.
@@ -55,6 +56,13 @@ def rank(corners: Index, faces: int) -> Index:
     return ranks
 
 
+def vertex_of(faces: Index, corners: Index) -> Index:
+    """Input vertex of flat corners i m + f of the (m, 3) `faces`."""
+    m = max(len(faces), 1)
+    vertex: Index = faces[corners % m, corners // m]
+    return vertex
+
+
 def each(vector: Vec, function: Callable[[NDArray[Any]], NDArray[Any]]) -> Vec:
     """`function` applied to each component of `vector`."""
     return (function(vector[0]), function(vector[1]), function(vector[2]))
@@ -62,16 +70,15 @@ def each(vector: Vec, function: Callable[[NDArray[Any]], NDArray[Any]]) -> Vec:
 
 @dataclass(frozen=True, slots=True)
 class Corners:
-    # What the tangent spaces are summed from. Per corner, (3, m): n the vertex normal
-    # (float32; one per group); angle the corner angle between the edges projected onto the
-    # normal plane; weight angle / |du projected| (0 where du is along the normal or not
-    # usable), both float32. Per triangle, (m,): du, dv its unit dP/du and dP/dv directions,
-    # unprojected (float64); good True where it contributes (non-zero UV area, not
-    # degenerate). Flat (3m,): group the corner's group id, sign its triangle's handedness,
-    # vertex its input vertex. Per group (G,): first the (face-order) rank of a
-    # corner of the group (its first one where that matters, see `mikktspace._fan_groups`),
-    # roots that corner. normals (n, 3) the float64 vertex normals.
-    n: Vec
+    # What the tangent spaces are summed from. Per corner, (3, m): angle the corner angle
+    # between the edges projected onto the normal plane; weight angle / |du projected| (0
+    # where du is along the normal or not usable), both float32. Per triangle, (m,): du, dv its
+    # unit dP/du and dP/dv directions, unprojected (float64); good True where it contributes
+    # (non-zero UV area, not degenerate); sign its handedness (int8). Flat (3m,): group the
+    # corner's group id. faces (m, 3) the input faces (`vertex_of` gives a corner's vertex).
+    # Per group (G,): first the (face-order) rank of a corner of the group (its first one
+    # where that matters, see `mikktspace._fan_groups`), roots that corner. normals (n, 3)
+    # the float64 vertex normals.
     angle: F32
     weight: F32
     du: Vec
@@ -79,7 +86,7 @@ class Corners:
     good: Bool
     group: Index
     sign: Signs
-    vertex: Index
+    faces: Index
     first: Index
     roots: Index
     normals: F64
@@ -99,32 +106,46 @@ class Spaces:
     of_corner: Index
     tangent: F64
     sign: F64
-    kind: Index
+    kind: Kinds
     cancelled: Bool
     first: Index
 
 
 def tangent_spaces(c: Corners) -> Spaces:
     """Sum each group's contributions; groups that need sub-groups or a fallback go through
-    `_special_spaces`, which appends their spaces after the G group rows."""
+    `_special_spaces`, which appends their spaces after the G group rows.
+
+    The spaces take `c.group` as their `of_corner` without a copy (the caller drops the
+    corners after this): `_special_spaces` reads the groups before it writes spaces there.
+    """
     g, group = len(c.roots), c.group
-    weighted = np.stack([per_vertex_sums(group, (c.weight * d).ravel(), g) for d in c.du], axis=1)
-    angle_sum = per_vertex_sums(group, (c.angle * (c.weight > 0)).ravel(), g)
-    normal = c.normals[c.vertex[c.roots]]
+    # The per-corner terms go through one float64 buffer, the type np.bincount sums in.
+    term = np.zeros(c.weight.shape)
+    weighted = np.stack([per_vertex_sums(group, _product(c.weight, d, term), g) for d in c.du], 1)
+    angle_sum = per_vertex_sums(group, _product(c.angle, c.weight > 0, term), g)
+    normal = c.normals[c.faces.ravel()[c.first]]  # the vertex of each group's root corner
     tangent, length = unit_rows(_project(weighted, normal))
+    del weighted
     valid = length > tol.tangent_sum_rel * angle_sum
-    sign = np.where(c.sign[c.roots] < 0, -1.0, 1.0)
-    special = ~valid | _may_need_subgroups(c, tangent, angle_sum, length, sign, normal)
-    kind = np.zeros(g, dtype=np.int64)
-    spaces = Spaces(group.copy(), tangent, sign, kind, np.zeros(g, np.bool_), c.first.copy())
+    sign = np.where(c.sign[c.roots % max(len(c.good), 1)] < 0, -1.0, 1.0)
+    special = ~valid | _may_need_subgroups(c, tangent, angle_sum, length, sign, normal, term)
+    del term
+    kind = np.zeros(g, dtype=np.int8)
+    spaces = Spaces(group, tangent, sign, kind, np.zeros(g, np.bool_), c.first.copy())
     if special.any():
         spaces.first[special] = group.size
         _special_spaces(c, np.flatnonzero(special[group]), spaces)
     return spaces
 
 
+def _product(a: NDArray[Any], b: NDArray[Any], out: F64) -> F64:
+    """a * b (per corner (3, m), or per corner times per face) written to `out`, flattened."""
+    np.multiply(a, b, out=out)
+    return out.ravel()
+
+
 def _may_need_subgroups(
-    c: Corners, tangent: F64, angle_sum: F64, length: F64, sign: F64, normal: F64
+    c: Corners, tangent: F64, angle_sum: F64, length: F64, sign: F64, normal: F64, term: F64
 ) -> Bool:
     """(G,) True for groups where two members might be exactly opposite (checked one by one).
 
@@ -133,6 +154,7 @@ def _may_need_subgroups(
     its smallest angle, (sum of angle^-4)^(-1/4), has none. dP/dv: directions that all point
     into the open half-plane of w (N x T) cannot be opposite; the sign of a member's
     component there is that of its unprojected dP/dv, since w (N x T) lies in that plane.
+    `term` is a float64 (3, m) buffer to use.
     """
     g = len(c.roots)
     members = c.weight > 0
@@ -140,16 +162,27 @@ def _may_need_subgroups(
         inverse = np.reciprocal(c.angle, out=np.zeros_like(c.angle), where=members)
         inverse *= inverse
         inverse *= inverse  # angle^-4; a tiny angle overflows to inf, making the bound 0
-        bound = per_vertex_sums(c.group, inverse.ravel(), g)
+        term[...] = inverse
+        del members, inverse
+        bound = per_vertex_sums(c.group, term.ravel(), g)
         smallest = np.nan_to_num(np.sqrt(np.sqrt(np.reciprocal(bound))), posinf=np.pi)
     # Members "opposite" within the cosine test still differ by up to sqrt(2 opposite_cos).
     slack = (np.sqrt(2.0 * tol.opposite_cos) + tol.tangent_sum_rel) * angle_sum
     doubt_u = ~(length > angle_sum - 2.0 * smallest + slack)  # a lone member always passes
-    side = (sign[:, None] * cross_rows(normal, tangent)).astype(np.float32)
+    side = cross_rows(normal, tangent)
+    side *= sign[:, None]
     group = c.group.reshape(3, -1)
-    dv = each(c.dv, lambda d: d.astype(np.float32))
-    along = sum(d * np.take(np.ascontiguousarray(side[:, k]), group) for k, d in enumerate(dv))
-    doubt_v = np.bincount(c.group, ((along <= 0) & c.good).ravel(), g)
+    # along = dv . side per corner, in float32, summed in place; the two float32 (3, m)
+    # arrays are the halves of the float64 buffer, free again.
+    halves = term.reshape(-1).view(np.float32).reshape(2, *group.shape)
+    along, part = halves[0], halves[1]
+    along[...] = 0.0
+    for k, d in enumerate(c.dv):  # mode="clip": "raise" would buffer `out` (the groups fit)
+        np.take(side[:, k].astype(np.float32), group, out=part, mode="clip")
+        part *= d.astype(np.float32)
+        along += part
+    # Counted from the few members that fail (a bincount with weights would convert all).
+    doubt_v = np.bincount(c.group[((along <= 0) & c.good).ravel()], minlength=g)
     flagged: Bool = doubt_u | (doubt_v > 0)
     return flagged
 
@@ -158,9 +191,9 @@ def _special_spaces(c: Corners, corners: Index, spaces: Spaces) -> None:
     """Spaces for the corners of groups that need sub-groups or a fallback (appended rows)."""
     group = c.group[corners]
     local = np.unique(group, return_inverse=True)[1].ravel()
-    normal = c.normals[c.vertex[corners]]
-    sign = c.sign[corners]
+    normal = c.normals[vertex_of(c.faces, corners)]
     face = corners % len(c.good)
+    sign = c.sign[face]
     good = c.good[face]
     du = np.stack([d[face] for d in c.du], axis=1)
     dv = np.stack([d[face] for d in c.dv], axis=1)
@@ -180,7 +213,7 @@ def _special_spaces(c: Corners, corners: Index, spaces: Spaces) -> None:
 
 
 def append_space(
-    spaces: Spaces, tangent: F64, sign: F64, kind: Index, cancelled: Bool, first: Index
+    spaces: Spaces, tangent: F64, sign: F64, kind: Kinds, cancelled: Bool, first: Index
 ) -> None:
     spaces.tangent = np.concatenate([spaces.tangent, tangent])
     spaces.sign = np.concatenate([spaces.sign, sign])
@@ -268,7 +301,7 @@ def _opposite_pairs(unit: F64, normal: F64, group: Index, members: Bool) -> tupl
     return np.concatenate([both[0], both[1]]), np.concatenate([both[1], both[0]])
 
 
-def _fallback_chain(sums: F64, normal: F64, sign: Signs) -> tuple[F64, Index, Bool]:
+def _fallback_chain(sums: F64, normal: F64, sign: Signs) -> tuple[F64, Kinds, Bool]:
     """Tangent, kind and cancelled flag of spaces from their member sums (see _member_sums).
 
     The reference's angle-weighted sum where it is usable, else the unweighted sum of the
@@ -287,4 +320,4 @@ def _fallback_chain(sums: F64, normal: F64, sign: Signs) -> tuple[F64, Index, Bo
     choices = [weighted, unweighted, from_binormal]
     tangent = np.select([ok_w[:, None], ok_1[:, None], ok_b[:, None]], choices, 0.0)
     cancelled: Bool = ~ok_w & (sums[:, 3] > 0)
-    return tangent, kind.astype(np.int64), cancelled
+    return tangent, kind.astype(np.int8), cancelled

@@ -35,11 +35,12 @@ from fxcompat.content.frames import (
     Bool,
     Index,
     TangentFrames,
+    columns_of,
     corner_columns,
     cross_rows,
     dot_rows,
+    face_blocks,
     fallback_tangents,
-    per_vertex_sums,
     row_lengths,
     scatter_to_vertices,
     unit_rows,
@@ -170,6 +171,7 @@ def tangent_frames(
     _check_finite(pos, "positions")
     _check_finite(uv, "uvs")
     nrm, replaced = _usable_normals(nrm_in, pos, tri)
+    del nrm_in  # a copy where the input was float32: not kept while the frames are built
     referenced = np.zeros(n, dtype=np.bool_)
     referenced[tri.ravel()] = True
     report = {
@@ -269,9 +271,10 @@ def _usable_normals(normals: F64, pos: F64, tri: Index) -> tuple[F64, Bool]:
 # --- XNA tangent frames ------------------------------------------------------------------------
 
 
-def _triangle_gradients(pos: F64, uv: F64, tri: Index) -> tuple[F64, F64, Bool, F64]:
+def _triangle_gradients(pos: list[F64], uv: list[F64], tri: Index) -> tuple[F64, F64, Bool, F64]:
     """Per-triangle dP/du, dP/dv (m, 3) float64, the (m,) mask of triangles that count, and
-    (m, 3) vectors along dP/du x dP/dv.
+    (m, 3) vectors along dP/du x dP/dv, for the faces `tri` of the vertices whose position and
+    UV columns are `pos` and `uv` (see `frames.columns_of`).
 
     A triangle counts when its UV determinant is not exactly zero (XNA's test against
     float.Epsilon = 1.4e-45 skips only exact zeros; float64 differences of float32 inputs are
@@ -300,33 +303,44 @@ def _triangle_gradients(pos: F64, uv: F64, tri: Index) -> tuple[F64, F64, Bool, 
     return du, dv, used, orientation
 
 
-def _mixed_handedness(nrm: F64, tri: Index, orientation: F64) -> Bool:
-    """(n,) mask of vertices where triangles of both UV handednesses meet.
-
-    A corner's handedness is sign((N x dP/du) . dP/dv) = sign(N . (dP/du x dP/dv)) with the
-    vertex's own normal, which does not depend on the triangle's winding (reversing it negates
-    det and both numerators). `orientation` (m, 3) is along dP/du x dP/dv, zero for triangles
-    that do not count.
-    """
+def _corner_sides(nrm: list[F64], tri: Index, orientation: F64) -> F64:
+    """(m, 3) N . (dP/du x dP/dv) at each corner of the faces `tri`, with the corner vertex's
+    normal (`nrm` its columns): the sign is the corner's UV handedness, which does not depend
+    on the triangle's winding (reversing it negates det and both numerators). `orientation`
+    (m, 3) is along dP/du x dP/dv, zero for triangles that do not count."""
     n = corner_columns(nrm, tri)
-    side = (n[0] * orientation[:, 0:1] + n[1] * orientation[:, 1:2]
-            + n[2] * orientation[:, 2:3]).ravel()  # fmt: skip
-    positive = per_vertex_sums(tri.ravel(), side > 0, len(nrm))
-    negative = per_vertex_sums(tri.ravel(), side < 0, len(nrm))
-    mixed: Bool = (positive > 0) & (negative > 0)
-    return mixed
+    side: F64 = n[0] * orientation[:, 0:1] + n[1] * orientation[:, 1:2]
+    side += n[2] * orientation[:, 2:3]
+    return side
 
 
 def _xna_sums(pos: F64, uv: F64, tri: Index, nrm: F64) -> _Sums:
-    """Lengyel's unweighted per-vertex sums of dP/du and dP/dv, as XNA accumulates them."""
-    du, dv, used, orientation = _triangle_gradients(pos, uv, tri)
-    n = len(pos)
+    """Lengyel's unweighted per-vertex sums of dP/du and dP/dv, as XNA accumulates them.
+
+    The per-triangle work goes block by block of faces (`frames.face_blocks`), so that only
+    its results are full-size arrays; `mixed` marks the vertices where corners of both UV
+    handednesses meet (positive and negative `_corner_sides`).
+    """
+    m, n = len(tri), len(pos)
+    du, dv, used = np.zeros((m, 3)), np.zeros((m, 3)), np.zeros(m, dtype=np.bool_)
+    positive, negative = np.zeros((m, 3), dtype=np.bool_), np.zeros((m, 3), dtype=np.bool_)
+    columns = (columns_of(pos), columns_of(uv), columns_of(nrm))
+    for faces in face_blocks(m):
+        block = tri[faces]
+        du[faces], dv[faces], used[faces], orientation = _triangle_gradients(
+            columns[0], columns[1], block
+        )
+        side = _corner_sides(columns[2], block, orientation)
+        positive[faces], negative[faces] = side > 0, side < 0
+    vertex = tri.ravel()
+    both = np.bincount(vertex[positive.ravel()], minlength=n) > 0
+    both &= np.bincount(vertex[negative.ravel()], minlength=n) > 0
     return _Sums(
         tangent=scatter_to_vertices(n, tri, du),
         binormal=scatter_to_vertices(n, tri, dv),
         magnitude=scatter_to_vertices(n, tri, row_lengths(du)),
-        mixed=_mixed_handedness(nrm, tri, orientation),
-        skipped=int(len(tri) - np.count_nonzero(used)),
+        mixed=both,
+        skipped=int(m - np.count_nonzero(used)),
     )
 
 
