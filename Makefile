@@ -55,6 +55,8 @@ bench: setup
 	$(BIN)/python bench/speed_error.py
 	$(BIN)/python bench/batch.py
 	$(BIN)/python bench/startup.py
+	$(BIN)/python bench/records.py
+	$(BIN)/python bench/scaling.py
 
 gallery: setup
 	$(BIN)/python tools/make_gallery.py
