@@ -285,7 +285,7 @@ def _compare_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--html", type=Path, metavar="REPORT.html", help="compare two folders into one page"
     )
-    _add_png_argument(parser, "the heat-map's and the HTML report's images")
+    _add_png_argument(parser, "; for the heat-map and the HTML report's images")
     parser.set_defaults(handler=run_compare)
 
 
@@ -410,18 +410,19 @@ def _output_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="N",
         help=f"multisampled antialiasing, N samples per pixel (default 0: none){scene}",
     )
-    _add_png_argument(parser, f"a PNG output's (with a folder, every scene's){scene}")
+    _add_png_argument(parser, f"; with a folder, for every scene's PNG{scene}")
 
 
-def _add_png_argument(parser: argparse.ArgumentParser, what: str) -> None:
+def _add_png_argument(parser: argparse.ArgumentParser, where: str) -> None:
     from fxcompat.png import DEFAULT_PNG_COMPRESSION
 
     parser.add_argument(
         "--png-compression",
         type=_png_compression,
         metavar="N",
-        help=f"zlib level of {what}: 0 (none, largest) to 9 (smallest, slowest); default "
-        f"{DEFAULT_PNG_COMPRESSION}, for speed. The pixels are the same at every level",
+        help="the zlib level PNGs are written with, 0 (none, the largest file) to 9 (the "
+        f"smallest, the slowest; default {DEFAULT_PNG_COMPRESSION}, for speed); the pixels are "
+        f"the same at every level{where}",
     )
 
 
