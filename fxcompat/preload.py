@@ -15,10 +15,12 @@ import fxcompat.checking  # noqa: F401
 from fxcompat.assets import asset_path
 from fxcompat.compiler import compile_effect
 from fxcompat.outputs import translation_files
+from fxcompat.parse import warm
 
 
 def _warm() -> None:
     try:
+        warm()  # every parser state's lexer, not only those NormalMap meets
         compiled = compile_effect(asset_path("effects", "NormalMap.fx"), all_variants=True)
         translation_files(compiled)
     except Exception:  # only a head start: each worker then does it itself
