@@ -101,16 +101,6 @@ _STATUS = {
 }
 
 
-def command() -> int:
-    """The `fxcompat` program (the console script and `python -m fxcompat`): `main` in a process
-    of its own."""
-    # lark imports interegular whenever it is installed (the tests install it), only to check
-    # a grammar's terminals for collisions when a grammar is built strictly; the command never
-    # does, and the import costs a tenth of a translation.
-    sys.modules.setdefault("interegular", None)  # type: ignore[arg-type]
-    return main()
-
-
 def main(argv: Sequence[str] | None = None) -> int:
     arguments = sys.argv[1:] if argv is None else list(argv)
     if arguments[:1] == ["--version"]:

@@ -14,10 +14,10 @@ from tests.conftest import ROOT
 
 def loaded_after(*args: str) -> set[str]:
     """The modules a fresh interpreter has loaded after running `fxcompat ARGS` as the console
-    script does (`fxcompat.cli.command`); a name blocked from import is not loaded."""
+    script does (`fxcompat.__main__.command`); a name blocked from import is not loaded."""
     script = (
         "import json, sys\n"
-        "from fxcompat.cli import command\n"
+        "from fxcompat.__main__ import command\n"
         f"sys.argv = ['fxcompat', *{list(args)!r}]\n"
         "status = command()\n"
         "loaded = sorted(name for name, module in sys.modules.items() if module is not None)\n"
@@ -31,14 +31,8 @@ def loaded_after(*args: str) -> set[str]:
 
 def test_version_loads_nothing_of_the_pipeline() -> None:
     loaded = loaded_after("--version")
-    assert not {m for m in loaded if m.startswith(("fxcompat.", "lark", "numpy", "moderngl"))} - {
-        "fxcompat.cli",
-        "fxcompat.diagnostics",
-        "fxcompat.records",
-        "fxcompat.render_options",
-        "fxcompat.source",
-        "fxcompat.suggest",
-        "fxcompat.files",
+    assert not {m for m in loaded if m.startswith(("fxcompat.", "lark", "numpy", "argparse"))} - {
+        "fxcompat.__main__"
     }
 
 
