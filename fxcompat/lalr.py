@@ -64,7 +64,7 @@ def open_grammar(cls: type[Lark], compiled: bool, **options: Any) -> Lark:
     (lark_cython's parser and tokens where `compiled`).
     """
     made = tables()
-    # lark_cython: lark's own lexer and LALR loop, compiled, a third faster; same results.
+    # lark_cython: lark's LALR loop and tokens compiled (its lexer too, once made ready).
     plugins = _LARK_CYTHON.plugins if compiled and _LARK_CYTHON is not None else {}
     parser = cls.__new__(cls)
     parser.options = LarkOptions(

@@ -4,6 +4,7 @@ The entry point of the stage. Owns the input limits (size, bracket depth, how ma
 errors and trial parses one file gets) and the parse loop: the building parser (`lalr`, calling
 `astbuild.ToAst` as it reduces) runs over the text; after a syntax error the pure-Python parser
 names it and `recovery` repairs the text so the loop can go on and report the next one.
+`warm()` makes both parsers ready at once, as a parent process does before forking workers.
 """
 
 from __future__ import annotations

@@ -262,7 +262,11 @@ def _digest() -> str | None:
     code) and the code that makes them, hashed as Python hashes the source of a hash-checked
     `.pyc`; None where that cannot be read (no cache then)."""
     here = os.path.dirname(os.path.abspath(__file__))
-    parts = [f"{lark_version}\0{sys.version}\0".encode()]
+    try:
+        engine = importlib.import_module("_sre").MAGIC  # the version of its regex code
+    except (ImportError, AttributeError):  # not CPython's `re`: no code is stored
+        engine = ""
+    parts = [f"{lark_version}\0{sys.version}\0{engine}\0".encode()]
     try:
         for name in ("grammar/fx.lark", "tables.py", "lexer.py", "usercache.py"):
             with open(os.path.join(here, name), "rb") as file:
